@@ -98,13 +98,13 @@ class TestStageReading:
         UsdGeom.SetStageUpAxis(stage, up_axis)
         UsdLux.DomeLight_1(stage.GetPrimAtPath("/World/Sky")).CreatePoleAxisAttr(pole)
         stage.Save()
-        (light,) = convert(path, n=1).lights
+        (light,) = convert(path, n=1, method="debevec2005").lights
         np.testing.assert_allclose(light.direction, top, atol=1e-9)
         # Image centre (+Z of the texture) goes to −Y when the pole is turned to +Z.
         centre = rgb * 0
         centre[16, 32] = 1.0
         write_rgb_exr(tmp_path / "top.exr", centre)
-        (light,) = convert(path, n=1).lights
+        (light,) = convert(path, n=1, method="debevec2005").lights
         expected = reference_direction(32, 16, 32, 64)
         if top == (0, 0, 1):
             expected = np.array([expected[0], -expected[2], expected[1]])
@@ -119,7 +119,7 @@ class TestStageReading:
         UsdGeom.SetStageUpAxis(stage, UsdGeom.Tokens.z)
         UsdLux.DomeLight(stage.GetPrimAtPath("/World/Sky")).OrientToStageUpAxis()
         stage.Save()
-        (light,) = convert(path, n=1).lights
+        (light,) = convert(path, n=1, method="debevec2005").lights
         np.testing.assert_allclose(light.direction, [0, 0, 1], atol=1e-9)  # the stage's up
 
     def test_blocked_inputs_use_their_fallbacks(self, tmp_path):
@@ -181,7 +181,7 @@ class TestLayer:
         # Rotations on the dome and on its parent both apply.
         src = make_dome_stage(tmp_path, "./hot.exr", dome_path="/World/Env/Sky",
                               rotate=(10.0, 35.0, -20.0), parent_rotate=(0.0, 60.0, 15.0))
-        result = convert(src, n=16)
+        result = convert(src, n=16, method="debevec2005")
         stage = composed(src, result.output_path)
         ((d, e, angle, prim),) = rig_lights(stage)
         dome = stage.GetPrimAtPath("/World/Env/Sky")
@@ -201,7 +201,7 @@ class TestLayer:
         stage = Usd.Stage.Open(src)
         UsdGeom.Xformable(stage.GetPrimAtPath("/World/Env")).AddScaleOp().Set(Gf.Vec3f(*scale))
         stage.Save()
-        result = convert(src, n=4)
+        result = convert(src, n=4, method="debevec2005")
         composed_stage = composed(src, result.output_path)
         # Where the texel is: the dome's world rotation (scale removed) applied
         # to the latlong direction, as the conventions define it.

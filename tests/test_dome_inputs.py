@@ -229,15 +229,15 @@ class TestTime:
             c, s = math.cos(math.radians(degrees)), math.sin(math.radians(degrees))
             return np.array([c * d[0] + s * d[2], d[1], -s * d[0] + c * d[2]])
 
-        (light,) = convert(path, n=4).lights  # no time range: the earliest sample
+        (light,) = convert(path, n=4, method="debevec2005").lights  # no time range: the earliest sample
         np.testing.assert_allclose(light.direction, rotated(30.0), atol=1e-6)
-        (light,) = convert(path, n=4, time=10.0).lights
+        (light,) = convert(path, n=4, method="debevec2005", time=10.0).lights
         np.testing.assert_allclose(light.direction, rotated(90.0), atol=1e-6)
         stage = Usd.Stage.Open(path)
         stage.SetStartTimeCode(10.0)
         stage.SetEndTimeCode(20.0)
         stage.Save()
-        (light,) = convert(path, n=4).lights  # the stage's start time
+        (light,) = convert(path, n=4, method="debevec2005").lights  # the stage's start time
         np.testing.assert_allclose(light.direction, rotated(90.0), atol=1e-6)
 
     def test_animated_emission_becomes_animated_lights(self, tmp_path):

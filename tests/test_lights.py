@@ -24,21 +24,21 @@ class TestDirections:
         rgb = np.zeros((16, 32, 3), np.float32)
         rgb[j, i] = (3.0, 2.0, 1.0)
         for n in (1, 4, 64):
-            (light,) = cut_environment(rgb, n).lights
+            (light,) = cut_environment(rgb, n, method="debevec2005").lights
             np.testing.assert_allclose(light.direction, reference_direction(i, j, 16, 32), atol=1e-6)
 
     def test_dome_rotation_is_applied(self):
         rgb = np.zeros((16, 32, 3), np.float32)
         rgb[3, 9] = 10.0
         rotation = random_rotation(7)
-        (light,) = cut_environment(rgb, 8, rotation=rotation).lights
+        (light,) = cut_environment(rgb, 8, rotation=rotation, method="debevec2005").lights
         np.testing.assert_allclose(light.direction, rotation @ reference_direction(9, 3, 16, 32), atol=1e-6)
 
     def test_two_equal_texels_give_their_normalised_mean(self):
         # Energy centroid, not the region's geometric centre.
         rgb = np.zeros((8, 16, 3), np.float32)
         rgb[4, 2] = rgb[4, 3] = 1.0
-        (light,) = cut_environment(rgb, 1).lights
+        (light,) = cut_environment(rgb, 1, method="debevec2005").lights
         mean = reference_direction(2, 4, 8, 16) + reference_direction(3, 4, 8, 16)
         np.testing.assert_allclose(light.direction, mean / np.linalg.norm(mean), atol=1e-9)
 
@@ -67,7 +67,7 @@ class TestEnergy:
 
     def test_energy_fractions_sum_to_one_and_are_balanced(self):
         rgb = np.random.default_rng(3).gamma(2.0, size=(64, 128, 3)).astype(np.float32)
-        lights = cut_environment(rgb, 16).lights
+        lights = cut_environment(rgb, 16, method="debevec2005").lights
         fractions = np.array([light.energy_fraction for light in lights])
         assert fractions.sum() == pytest.approx(1.0, abs=1e-12)
         # A smooth map splits into nearly equal energies.
@@ -76,7 +76,7 @@ class TestEnergy:
     def test_black_regions_make_no_light_and_lose_nothing(self):
         rgb = np.zeros((16, 32, 3), np.float32)
         rgb[2, 3] = rgb[12, 30] = 7.0
-        result = cut_environment(rgb, 64)
+        result = cut_environment(rgb, 64, method="debevec2005")
         assert len(result.lights) == 2 and len(result.regions) == 64
         np.testing.assert_allclose(total_illuminance(result.lights), reference_integral(rgb), rtol=1e-12)
 
@@ -94,8 +94,8 @@ class TestColourAndIntensity:
 
     def test_dome_scale_scales_the_lights_linearly(self):
         rgb = sun_sky_map()[0]
-        base = cut_environment(rgb, 16).lights
-        scaled = cut_environment(rgb, 16, scale=np.full(3, 2.0**-1.5 * 4.0)).lights
+        base = cut_environment(rgb, 16, method="debevec2005").lights
+        scaled = cut_environment(rgb, 16, scale=np.full(3, 2.0**-1.5 * 4.0), method="debevec2005").lights
         for a, b in zip(base, scaled):
             np.testing.assert_allclose(b.illuminance, a.illuminance * 2.0**-1.5 * 4.0, rtol=1e-12)
             np.testing.assert_allclose(b.direction, a.direction, atol=1e-12)
@@ -105,7 +105,7 @@ class TestAngle:
     def test_single_texel_gets_the_texels_own_cone(self):
         rgb = np.zeros((256, 512, 3), np.float32)
         rgb[100, 4] = 1.0
-        (light,) = cut_environment(rgb, 1).lights
+        (light,) = cut_environment(rgb, 1, method="debevec2005").lights
         omega = reference_solid_angles(256, 512)[100]
         # Mean (1 − cos γ) of the texel as a cone of equal solid angle: Δω/(4π).
         expected = 2 * math.degrees(cone_half_angle(omega / (4 * math.pi)))
@@ -117,12 +117,12 @@ class TestAngle:
         rgb = np.zeros((height, width, 3), np.float32)
         rows = int(round(2.5 / 180 * height))
         rgb[:rows] = 1.0
-        (light,) = cut_environment(rgb, 1).lights
+        (light,) = cut_environment(rgb, 1, method="debevec2005").lights
         np.testing.assert_allclose(light.direction, [0, 1, 0], atol=1e-12)
         assert light.angle == pytest.approx(2 * rows * 180 / height, rel=2e-3)
 
     def test_wide_regions_are_limited(self):
-        (light,) = cut_environment(np.ones((16, 32, 3), np.float32), 1).lights
+        (light,) = cut_environment(np.ones((16, 32, 3), np.float32), 1, method="debevec2005").lights
         assert light.angle == pytest.approx(MAX_SPREAD_ANGLE)
         # The limit: a normalised cone of that angle emits at most 0.1 % more than E⊥.
         theta = math.radians(MAX_SPREAD_ANGLE / 2)
@@ -154,8 +154,9 @@ class TestIrradiance:
         error = irradiance_error(np.full((400, 3), math.pi * radiance), lights_irradiance(lights, normals))
         assert error["relRMS"] < tolerance
 
+    @pytest.mark.parametrize("method", ["irradiance-fit", "debevec2005"])
     @pytest.mark.parametrize("sun_radiance", [500.0, 5.0e4])
-    def test_sun_and_sky_at_n64_within_2_percent(self, sun_radiance):
+    def test_sun_and_sky_at_n64_within_2_percent(self, sun_radiance, method):
         sky, ground = 1.0, 0.25
         rgb, sun, sun_energy = sun_sky_map(height=256, width=512, sky=sky, ground=ground, sun_radiance=sun_radiance)
         normals = sphere_normals(600)
@@ -166,10 +167,10 @@ class TestIrradiance:
         # The disc replaces sky radiance: remove the sky it covers.
         expected = expected - sky * 2 * math.pi * (1 - math.cos(math.radians(3.0))) * np.maximum(normals @ sun, 0)
         far_from_sun_horizon = np.abs(normals @ sun) > math.sin(math.radians(4.0))
-        lights = cut_environment(rgb, 64).lights
+        lights = cut_environment(rgb, 64, method=method).lights
         got = lights_irradiance(lights, normals) @ BT709_LUMINANCE
         error = np.sqrt(np.mean((got - expected) ** 2)) / np.sqrt(np.mean(expected**2))
-        assert error < 0.02
+        assert error < (0.02 if method == "debevec2005" else 0.005)
         assert far_from_sun_horizon.mean() > 0.8
         if sun_radiance < 1e4:
             return
@@ -178,7 +179,9 @@ class TestIrradiance:
         # and its centroid then lies between), centred on it.
         near = [l for l in lights if l.direction @ sun > math.cos(math.radians(6.0))]
         carried = sum(l.illuminance[0] for l in near)
-        assert 0.98 * sun_energy < carried < sun_energy
+        # The fit may move a little sky light onto the sun's lights where that
+        # matches the irradiance better; the median cut's regions cannot.
+        assert 0.98 * sun_energy < carried < sun_energy * (1.0 if method == "debevec2005" else 1.002)
         weighted = sum(l.illuminance[0] * l.direction for l in near)
         assert math.degrees(math.acos(min(1, weighted @ sun / np.linalg.norm(weighted)))) < 0.1  # 1/7 texel
 
@@ -225,5 +228,5 @@ class TestEvaluator:
         light = DistantLight(np.array([0.0, 0.0, 1.0]), np.array([2.0, 2.0, 2.0]), 10.0, Region(0, 1, 0, 1), 1.0)
         alpha = np.radians([0.0, 30.0, 60.0, 80.0])
         normals = np.stack([np.sin(alpha), 0 * alpha, np.cos(alpha)], -1)
-        got = lights_irradiance([light], normals, cone_samples=2000)[:, 0]
+        got = lights_irradiance([light], normals)[:, 0]
         np.testing.assert_allclose(got, 2.0 * np.cos(alpha), rtol=1e-9)

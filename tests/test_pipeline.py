@@ -111,7 +111,7 @@ class TestCheck:
 
     def test_parameters_dome_inputs_and_version(self, courtyard, monkeypatch):
         assert "n changed: 64 -> 16" in check_rig(courtyard, n=16).reasons
-        assert check_rig(courtyard, n=64, method="debevec2005").up_to_date
+        assert check_rig(courtyard, n=64, method="irradiance-fit").up_to_date
         stage = Usd.Stage.Open(courtyard)
         stage.GetPrimAtPath("/World/Env/Sky").GetAttribute("inputs:intensity").Set(2.0)
         stage.Save()
@@ -329,8 +329,9 @@ class TestDiff:
         assert run("diff", rig, swapped).returncode == 0
 
     def test_angle_changes_count(self, courtyard, tmp_path):
-        rig = courtyard.replace("stage.usda", "stage.lightcut.usda")
-        wide = convert(courtyard, n=64, angle=20.0, output=str(tmp_path / "wide.usda")).output_path
+        # The median cut's directions do not depend on the angle (the fit's do).
+        rig = convert(courtyard, n=64, method="debevec2005", output=str(tmp_path / "plain.usda")).output_path
+        wide = convert(courtyard, n=64, method="debevec2005", angle=20.0, output=str(tmp_path / "wide.usda")).output_path
         result = diff_rigs(read_rig(rig), read_rig(wide))
         assert not result.within_tolerance
         # The golden rig's angles are at most 7.245° (the spread limit); all are 20° now.
@@ -346,8 +347,9 @@ class TestDiff:
         assert run("diff", courtyard, courtyard).returncode == 2
 
     def test_energy_and_count_changes(self, courtyard, tmp_path):
-        rig = courtyard.replace("stage.usda", "stage.lightcut.usda")
-        other = convert(courtyard, n=65, output=str(tmp_path / "n65.usda")).output_path
+        # One more median-cut region: 64 lights stay as they were, one is new.
+        rig = convert(courtyard, n=64, method="debevec2005", output=str(tmp_path / "n64.usda")).output_path
+        other = convert(courtyard, n=65, method="debevec2005", output=str(tmp_path / "n65.usda")).output_path
         result = diff_rigs(read_rig(rig), read_rig(other))
         assert result.only_new == ["light_064"] and not result.within_tolerance
         assert abs(result.energy_change) < 1e-6  # the same dome, cut once more

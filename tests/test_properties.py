@@ -81,7 +81,7 @@ def test_every_light_is_finite_and_physical(sample, n, seed):
 def test_regions_tile_and_the_count_is_as_documented(sample, n):
     rgb, _ = sample
     height, width = rgb.shape[:2]
-    result = cut_environment(rgb, n)
+    result = cut_environment(rgb, n, method="debevec2005")
     # N regions, or every texel its own when the map has fewer texels.
     assert len(result.regions) == min(n, height * width)
     cover = np.zeros((height, width), int)
@@ -91,6 +91,9 @@ def test_regions_tile_and_the_count_is_as_documented(sample, n):
     assert np.all(cover == 1)
     lit = sum(1 for r in result.regions if rgb[r.row0:r.row1, r.col0:r.col1].astype(float).sum() > 0)
     assert len(result.lights) == lit
+    # The fit keeps the regions and drops only lights it gives no energy.
+    fitted = cut_environment(rgb, n)
+    assert fitted.regions == result.regions and len(fitted.lights) <= lit
 
 
 @given(hard_maps(), regions_wanted)

@@ -77,7 +77,7 @@ class TestMaxScript:
         # Texel (column 8, row 4) of a 32×16 map: u = 0.265625, v = 0.28125.
         path, rgb = hot_texel_stage(tmp_path, 8, 4, up_axis=up_axis)
         script = str(tmp_path / "rig.ms")
-        convert(path, n=8, maxscript=script, radius=250.0)
+        convert(path, n=8, maxscript=script, radius=250.0, method="debevec2005")
         (light,) = script_lights(open(script).read())
         d = reference_direction(8, 4, 16, 32)
         expected = 250.0 * (np.array([d[0], -d[2], d[1]]) if up_axis == "Y" else d)
@@ -176,7 +176,7 @@ class TestJson:
     def test_direction_is_the_world_direction(self, tmp_path):
         path, _ = hot_texel_stage(tmp_path, 20, 6, rotate=(0.0, 90.0, 0.0))
         out = str(tmp_path / "rig.json")
-        convert(path, n=4, json_path=out)
+        convert(path, n=4, json_path=out, method="debevec2005")
         (light,) = json.load(open(out))["lights"]
         d = reference_direction(20, 6, 16, 32)
         # rotateY(90): (x, y, z) → (z, y, −x)

@@ -46,6 +46,7 @@ from usdlightcut.convert import DEFAULT_N, Conversion, CutResult, convert, cut_e
 from usdlightcut.errors import BadInputError  # noqa: E402
 from usdlightcut.pipeline import CheckResult, PublishResult, check_rig, publish  # noqa: E402
 from usdlightcut.rig import DistantLight  # noqa: E402
+from usdlightcut.methods import METHODS  # noqa: E402
 from usdlightcut.sampling import SAMPLING_METHODS  # noqa: E402
 
 __all__ = [
@@ -58,6 +59,7 @@ __all__ = [
     "CutResult",
     "DEFAULT_N",
     "DistantLight",
+    "METHODS",
     "SAMPLING_METHODS",
     "__version__",
     "convert",

@@ -3,7 +3,7 @@
 
 Exit codes: 0 success, 1 internal error, 2 bad input (one line on stderr;
 nothing is written); ``check``: 3 stale or missing; ``diff``: 1 beyond
-tolerance, 4 internal error. ``USDLIGHTCUT_DEBUG=1`` adds the traceback of an internal error.
+tolerance, 4 internal error; ``evaluate``: as the conversion. ``USDLIGHTCUT_DEBUG=1`` adds the traceback of an internal error.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ from usdlightcut.convert import DEFAULT_N, convert
 from usdlightcut.errors import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_OK, BadInputError
 from usdlightcut.progress import Progress
 from usdlightcut.texture import BAD_TEXEL_POLICIES
-from usdlightcut.sampling import DEFAULT_METHOD, SAMPLING_METHODS
+from usdlightcut.methods import DEFAULT_METHOD, METHODS
 from usdlightcut.version import __version__
 from usdlightcut.writers.maxscript import DEFAULT_RADIUS
 from usdlightcut.writers.preview import DEFAULT_WIDTH
@@ -48,6 +48,47 @@ def _counts(text: str) -> list[int]:
     if not values or min(values) < 1:
         raise argparse.ArgumentTypeError(f"needs region counts >= 1, got {text!r}")
     return values
+
+
+def _effects(text: str) -> tuple[str, ...]:
+    from usdlightcut.evaluate import EFFECTS
+
+    names = tuple(part.strip() for part in text.split(",") if part.strip())
+    unknown = [name for name in names if name not in EFFECTS]
+    if not names or unknown:
+        raise argparse.ArgumentTypeError(f"effects are some of {','.join(EFFECTS)}, got {text!r}")
+    return names
+
+
+def _percent(value: float) -> str:
+    return f"{100.0 * value:.3f}%"
+
+
+def _evaluation_summary(report: dict) -> str:
+    """The evaluator's report as lines of text."""
+    lines = [f"energy {report['energy']:.9f} of the dome's"]
+
+    def errors(label: str, error: dict) -> str:
+        rgb = "/".join(f"{100.0 * e:.3f}" for e in error["relRMSrgb"])
+        return f"{label:<16} relRMS {_percent(error['relRMS']):>8}  max {_percent(error['maxRel']):>8}  RGB {rgb} %"
+
+    if "diffuse" in report:
+        lines.append(errors("diffuse", report["diffuse"]))
+    for alpha, error in report.get("glossy", {}).items():
+        lines.append(errors(f"glossy GGX a={alpha}", error))
+    if "shadow" in report:
+        lines.append(errors("shadow (sphere)", report["shadow"]))
+    if "renderCost" in report:
+        cost = report["renderCost"]
+        lines.append(
+            f"render cost      {cost['lights']} lights vs {cost['domeSamplesForEqualDiffuseError']:.4g} "
+            "importance-sampled dome samples per shading point for the same diffuse error"
+        )
+    aggregation = report.get("aggregation", {})
+    if aggregation:
+        parts = [f"{effect} {_percent(value['quarterBlocksChange'])}" for effect, value in aggregation.items()]
+        lines.append("evaluator's own error, at most (change with a quarter of the blocks): " + ", ".join(parts))
+    return "\n".join(lines)
 
 
 def _float(text: str) -> float:
@@ -127,10 +168,14 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--bad-texels", choices=BAD_TEXEL_POLICIES, default="zero",
                         help="NaN, +-inf and negative texels: set to 0 (default, with a warning), "
                         "clamp (+inf to the largest finite value), or refuse (error)")
-    parser.add_argument("--method", choices=sorted(SAMPLING_METHODS), default=DEFAULT_METHOD,
-                        help=f"region sampler (default {DEFAULT_METHOD})")
+    parser.add_argument("--method", choices=list(METHODS), default=DEFAULT_METHOD,
+                        help=f"how the lights are made (default {DEFAULT_METHOD}; "
+                        "debevec2005 is the plain median cut)")
     parser.add_argument("--force", action="store_true",
                         help="replace output files that usdlightcut did not write")
+    parser.add_argument("--report", nargs="?", const="diffuse,glossy,shadow", type=_effects, metavar="EFFECTS",
+                        help="then measure the rig against the dome: diffuse, glossy and shadow error, "
+                        "energy, render cost (default all; e.g. --report diffuse)")
     parser.add_argument("--json", action="store_true", help="print a JSON report on stdout")
     parser.add_argument("-q", "--quiet", action="store_true", help="print nothing on success")
     parser.add_argument("--version", action="version", version=f"usdlightcut {__version__}")
@@ -183,7 +228,7 @@ def _check_parser() -> argparse.ArgumentParser:
     parser.add_argument("rig", nargs="?", help="the rig layer (default: STAGE with .lightcut.usda)")
     parser.add_argument("--dome", metavar="PATH", help="prim path of the dome")
     parser.add_argument("-n", type=_positive_int, metavar="N", help="also require this N")
-    parser.add_argument("--method", choices=sorted(SAMPLING_METHODS), help="also require this method")
+    parser.add_argument("--method", choices=list(METHODS), help="also require this method")
     parser.add_argument("--angle", type=_angle, metavar="DEG", help="also require this fixed angle")
     parser.add_argument("--keep-dome", action="store_true", default=None,
                         help="also require a rig that leaves the dome lighting (--dome-mode add)")
@@ -302,6 +347,17 @@ def _convert(argv: list[str]) -> int:
             progress=Progress(enabled=False if arguments.quiet or arguments.json else None),
         )
         report = conversion.report()
+        if arguments.report:
+            from time import perf_counter
+
+            from usdlightcut.pipeline import evaluate_rig
+
+            start = perf_counter()
+            report["evaluation"] = evaluate_rig(
+                arguments.stage, conversion.output_path, dome=conversion.dome_path, effects=arguments.report,
+                bad_texels=arguments.bad_texels, colorspace=arguments.colorspace, time=arguments.time,
+            )
+            report["timings"]["evaluation"] = round(perf_counter() - start, 6)
         if not arguments.quiet:
             for warning in _warnings(report):
                 print(f"usdlightcut: warning: {warning}", file=sys.stderr)
@@ -309,13 +365,43 @@ def _convert(argv: list[str]) -> int:
             _print(json.dumps(report, indent=2, sort_keys=True))
         elif not arguments.quiet:
             _print(_summary(report))
+            if arguments.report:
+                _print(_evaluation_summary(report["evaluation"]))
+        return EXIT_OK
+
+    return _guarded(work)
+
+
+def _evaluate_parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="usdlightcut evaluate",
+        description="Measure a rig layer (any rig of DistantLights beside the dome) against the dome: "
+        "diffuse, glossy and shadow error, energy and render cost. Exit 0, or 2 bad input.",
+    )
+    parser.add_argument("stage", help="the source stage with the dome")
+    parser.add_argument("rig", nargs="?", help="the rig layer (default: STAGE with .lightcut.usda)")
+    parser.add_argument("--dome", metavar="PATH", help="prim path of the dome")
+    parser.add_argument("--effects", type=_effects, default=None, metavar="EFFECTS",
+                        help="comma-separated: diffuse,glossy,shadow (default all)")
+    parser.add_argument("--json", action="store_true", help="print a JSON report on stdout")
+    return parser
+
+
+def _evaluate(argv: list[str]) -> int:
+    from usdlightcut.pipeline import evaluate_rig
+
+    arguments = _evaluate_parser().parse_args(argv)
+
+    def work() -> int:
+        report = evaluate_rig(arguments.stage, arguments.rig, dome=arguments.dome, effects=arguments.effects)
+        _print(json.dumps(report, indent=2, sort_keys=True) if arguments.json else _evaluation_summary(report))
         return EXIT_OK
 
     return _guarded(work)
 
 
 #: ``usdlightcut COMMAND …``; anything else is a stage to convert.
-SUBCOMMANDS = {"check": _check, "diff": _diff}
+SUBCOMMANDS = {"check": _check, "diff": _diff, "evaluate": _evaluate}
 
 
 def main(argv: list[str] | None = None) -> int:

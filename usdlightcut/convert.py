@@ -17,15 +17,15 @@ import numpy as np
 from usdlightcut.version import __version__
 from usdlightcut.errors import BadInputError
 from usdlightcut.lights import lights_from_regions
-from usdlightcut.rig import DistantLight, Region
+from usdlightcut.rig import DistantLight, Region, rotated
 from usdlightcut.projection.latlong import row_solid_angles
 from usdlightcut.progress import Progress
 from usdlightcut.colorspace import COLOR_SPACES, USD_LABELS, resolve_color_space
 from usdlightcut.projection.resample import detect_layout, to_latlong
+from usdlightcut.methods import DEFAULT_METHOD, METHODS, method_named
+from usdlightcut.refit import refit_environment
 from usdlightcut.sampling import (
     BT709_LUMINANCE,
-    DEFAULT_METHOD,
-    SAMPLING_METHODS,
     SummedAreaTable,
     luminance_energy,
     sample_regions,
@@ -122,7 +122,7 @@ def cut_environment(
     rotation
         Dome-to-world rotation of the lights' directions.
     method
-        A name of :data:`usdlightcut.sampling.SAMPLING_METHODS`.
+        A name of :data:`usdlightcut.methods.METHODS`.
     angle
         Fixed ``inputs:angle`` (degrees) instead of the spread rule.
     table
@@ -148,15 +148,24 @@ def cut_environment(
     sat = energy_table(rgb, scale, luminance_weights) if table is None else table
     timings["energy table"] = perf_counter() - start
 
+    spec = method_named(method)
     start = perf_counter()
-    regions = sample_regions(sat, n, method)
+    regions = sample_regions(sat, n, spec.sampler)
     timings["cut"] = perf_counter() - start
 
     start = perf_counter()
     lights = lights_from_regions(
-        rgb, regions, scale=scale, luminance_weights=luminance_weights, rotation=rotation, angle=angle
+        rgb, regions, scale=scale, luminance_weights=luminance_weights, angle=angle
     )
     timings["region statistics"] = perf_counter() - start
+    if spec.refit:
+        start = perf_counter()
+        lights = refit_environment(rgb, lights, scale=scale, luminance_weights=luminance_weights)
+        # A light the fit gave no energy would cost render time and add nothing.
+        lights = [light for light in lights if np.any(light.illuminance > 0)]
+        timings["irradiance fit"] = perf_counter() - start
+    if rotation is not None:
+        lights = [rotated(light, rotation) for light in lights]
     return CutResult(lights=lights, regions=regions, total_energy=sat.total, timings=timings,
                      luminance_weights=np.asarray(luminance_weights, np.float64))
 
@@ -250,22 +259,24 @@ def _layout(dome, texture) -> tuple[str, str]:
     return detect_layout(height, width, texture.envmap)
 
 
-def _animation(rgb, result: CutResult, source, weights) -> dict | None:
+def _animation(result: CutResult, source) -> dict | None:
     """
     Where the dome's emission is animated: ``{"inputs": the dome's animated
-    inputs, "sums": region → texture RGB sums}``. Each light then carries
-    the dome's own samples (intensity × its largest texture sum, colour ×
-    its normalised sums, exposure and temperature as they are), so that its
-    E⊥ equals the region's at every time, between samples too: USD
-    interpolates each input of the lights as it does the dome's.
+    inputs, "sums": region → the light's E⊥ per unit of the dome's
+    intensity·2^exposure·colour}``. Each light then carries the dome's own
+    samples (intensity × its largest unit E⊥, colour × its normalised unit
+    E⊥, exposure and temperature as they are), so that its E⊥ scales with
+    the dome's at every time, between samples too: USD interpolates each
+    input of the lights as it does the dome's. The cut (and fit) is made
+    once, at the time asked for.
     """
     if not source.emission_animation:
         return None
-    unit = lights_from_regions(rgb, [light.region for light in result.lights], scale=np.ones(3),
-                               luminance_weights=weights, angle=0.0)
-    sums = {tuple(light.region): light.illuminance for light in unit}
+    scale = np.asarray(source.radiance_scale, np.float64)
+    safe = np.where(scale > 0, scale, 1.0)
+    sums = {tuple(light.region): np.where(scale > 0, light.illuminance / safe, 0.0) for light in result.lights}
     return {"inputs": source.emission_animation,
-            "sums": {tuple(light.region): sums.get(tuple(light.region), np.zeros(3)) for light in result.lights},
+            "sums": sums,
             "emission": {"intensity": source.intensity, "exposure": source.exposure, "color": source.color,
                          "temperature": source.color_temperature}}
 
@@ -326,8 +337,8 @@ def _checked_options(*, method, radius, multiplier, steps, preview, dome_mode, k
     """Refuse bad options before any work; the dome mode and variants, normalised."""
     from usdlightcut.writers.usd_layer import DOME_MODES
 
-    if method not in SAMPLING_METHODS:
-        raise BadInputError(f"unknown --method {method!r}; choose one of: {', '.join(SAMPLING_METHODS)}")
+    if method not in METHODS:
+        raise BadInputError(f"unknown --method {method!r}; choose one of: {', '.join(METHODS)}")
     if radius is not None and not radius > 0:
         raise BadInputError(f"--radius must be positive, got {radius}")
     if not multiplier >= 0:
@@ -361,6 +372,47 @@ def _checked_outputs(stage_path: str, planned, *, force: bool) -> list[tuple[str
         seen.add(real)
         check_output(path, kind, force=force)
     return outputs
+
+
+@dataclass
+class Environment:
+    """A dome's texture as the cut and the evaluator need it: latlong, linear, with its colour space."""
+
+    texture: Texture  #: its ``rgb`` resampled to latlong when the layout is another
+    digest: str  #: :func:`texture_hash` of the bytes read
+    layout: str
+    layout_reason: str
+    color_space: tuple  #: ``(name, luminance weights, where the name came from)``
+    timings: dict[str, float] = field(default_factory=dict)
+
+
+def load_environment(source, *, bad_texels: str = "zero", colorspace: str | None = None,
+                     progress: Progress | None = None) -> Environment:
+    """
+    Read the texture of the dome ``source`` (:func:`usdlightcut.stage.read_dome`),
+    find its layout and colour space, and resample it to latlong.
+    """
+    progress = progress or Progress(enabled=False)
+    timings = {}
+    start = perf_counter()
+    with progress.step("loading texture"):
+        before = _texture_state(source)
+        digest = texture_hash(source)
+        texture = _load_dome_texture(source, bad_texels)
+        if _texture_state(source) != before:
+            raise BadInputError(f"texture {source.texture_asset!r} changed while it was being read; run again")
+    layout, layout_reason = _layout(source, texture)
+    color_space = resolve_color_space(colorspace, source.texture_color_space, texture.chromaticities)
+    timings["texture"] = perf_counter() - start
+    if layout != "latlong":
+        start = perf_counter()
+        with progress.step(f"resampling the {layout} map to latlong"):
+            try:
+                texture.rgb = to_latlong(texture.rgb, layout)
+            except ValueError as error:
+                raise BadInputError(f"texture {source.texture_asset!r}: {error}") from None
+        timings["resample"] = perf_counter() - start
+    return Environment(texture, digest, layout, layout_reason, color_space, timings)
 
 
 def convert(
@@ -413,7 +465,7 @@ def convert(
         Also write a wrapper stage that sublayers the rig over the source:
         ``True`` for ``<stage>.lit.usda``, or a path.
     method
-        Region sampler, a name of ``SAMPLING_METHODS``.
+        A name of :data:`usdlightcut.methods.METHODS`.
     force
         Replace output files that usdlightcut did not write.
     maxscript, radius, multiplier
@@ -502,24 +554,11 @@ def convert(
                 "variant: --variants could not switch the dome off; remove them or convert without --variants"
             )
 
-    start = perf_counter()
-    with progress.step("loading texture"):
-        before = _texture_state(source)
-        digest = texture_hash(source)
-        texture = _load_dome_texture(source, bad_texels)
-        if _texture_state(source) != before:
-            raise BadInputError(f"texture {source.texture_asset!r} changed while it was being read; run again")
-    layout, layout_reason = _layout(source, texture)
-    space, weights, space_source = resolve_color_space(colorspace, source.texture_color_space, texture.chromaticities)
-    timings["texture"] = perf_counter() - start
-    if layout != "latlong":
-        start = perf_counter()
-        with progress.step(f"resampling the {layout} map to latlong"):
-            try:
-                texture.rgb = to_latlong(texture.rgb, layout)
-            except ValueError as error:
-                raise BadInputError(f"texture {source.texture_asset!r}: {error}") from None
-        timings["resample"] = perf_counter() - start
+    environment = load_environment(source, bad_texels=bad_texels, colorspace=colorspace, progress=progress)
+    texture, digest = environment.texture, environment.digest
+    layout, layout_reason = environment.layout, environment.layout_reason
+    space, weights, space_source = environment.color_space
+    timings.update(environment.timings)
 
     with progress.step(f"cutting into {n} regions"):
         start = perf_counter()
@@ -555,7 +594,7 @@ def convert(
             stage, stage_path, source, texture, result, table,
             n=n, method=method, angle=angle, dome_mode=dome_mode, variants=variants,
             bad_texels=bad_texels, digest=digest, color_space=(space, weights, space_source),
-            animation=_animation(texture.rgb, result, source, weights),
+            animation=_animation(result, source),
             output=output, wrapper=wrapper, maxscript=maxscript, radius=radius,
             multiplier=multiplier, json_path=json_path, preview=preview,
             preview_width=preview_width, steps=steps,
@@ -698,7 +737,7 @@ def _write_outputs(
         save_bytes(preview_png(picture), preview)
         if steps:
             for k, path in preview_step_paths(preview):
-                regions = sample_regions(table, 2**k, method)
+                regions = sample_regions(table, 2**k, method_named(method).sampler)
                 lights = lights_from_regions(
                     texture.rgb, regions, scale=source.radiance_scale,
                     luminance_weights=color_space[1], rotation=source.rotation, angle=angle,

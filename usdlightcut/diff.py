@@ -108,11 +108,13 @@ def best_rotation(old: np.ndarray, new: np.ndarray, weights: np.ndarray) -> np.n
 
 
 def _rotation_angle_axis(rotation: np.ndarray) -> tuple[float, np.ndarray]:
-    angle = math.degrees(math.acos(max(-1.0, min(1.0, (np.trace(rotation) - 1.0) / 2.0))))
+    # ‖R − Rᵀ‖ gives 2 sin θ and tr R − 1 gives 2 cos θ: atan2 of the two keeps
+    # small angles exact, where acos of the trace alone loses half the digits.
     axis = np.array(
         [rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0], rotation[1, 0] - rotation[0, 1]]
     )
-    norm = np.linalg.norm(axis)
+    norm = float(np.linalg.norm(axis))
+    angle = math.degrees(math.atan2(norm, float(np.trace(rotation)) - 1.0))
     return angle, (axis / norm if norm > 1e-12 else np.array([0.0, 0.0, 0.0]))
 
 

@@ -33,6 +33,7 @@ __all__ = [
     "CheckResult",
     "PublishResult",
     "check_rig",
+    "evaluate_rig",
     "publish",
     "register_validator",
     "EXIT_STALE",
@@ -275,6 +276,7 @@ def publish(
     conversion runs under a lock, after checking again.
     """
     from usdlightcut.convert import ANGLE_RULE, DEFAULT_N, convert, default_output_path
+    from usdlightcut.methods import DEFAULT_METHOD
 
     if "output" in options:
         raise TypeError("publish() takes the rig's path as rig_path, not output")
@@ -311,7 +313,7 @@ def publish(
             output=rig_path,
             dome=again.dome_path,
             n=int(n if n is not None else recorded.get("n", DEFAULT_N)),
-            method=method or recorded.get("method") or "debevec2005",
+            method=method or recorded.get("method") or DEFAULT_METHOD,
             angle=angle,
             dome_mode=dome_mode or recorded.get("domeMode") or "replace",
             variants=variants,
@@ -401,3 +403,146 @@ def register_validator() -> bool:
     registry.RegisterStageValidator(metadata, validate)
     _registered = True
     return True
+
+
+# --- evaluation of a rig layer -----------------------------------------------
+
+
+def world_up(up_axis: str):
+    """The stage's up axis as a unit vector."""
+    import numpy as np
+
+    return np.array([0.0, 0.0, 1.0]) if up_axis == "Z" else np.array([0.0, 1.0, 0.0])
+
+
+def _rendered_lights(stage, scope, time) -> tuple[list, list]:
+    """
+    The DistantLights under ``scope`` as a renderer reads them (active,
+    visible): E⊥ = intensity·2^exposure·colour (·blackbody), times
+    π·sin²(angle/2) where ``normalize`` is off (then intensity is radiance);
+    direction = the prim's +Z in the world. Returns ``(diffuse, specular)``:
+    the lights with their ``inputs:diffuse`` and ``inputs:specular`` factors.
+    """
+    import math
+
+    import numpy as np
+    from pxr import Gf, Usd, UsdGeom, UsdLux
+
+    from usdlightcut.rig import DistantLight, Region
+
+    diffuse, specular = [], []
+    root = stage.GetPrimAtPath(scope)
+    if not root:
+        return diffuse, specular
+    for prim in Usd.PrimRange(root):
+        if not prim.IsA(UsdLux.DistantLight) or not prim.IsActive():
+            continue
+        if UsdGeom.Imageable(prim).ComputeVisibility(time) == UsdGeom.Tokens.invisible:
+            continue
+        light = UsdLux.LightAPI(prim)
+        get = lambda attribute, fallback: fallback if attribute.Get(time) is None else attribute.Get(time)  # noqa: E731
+        value = float(get(light.GetIntensityAttr(), 1.0)) * 2.0 ** float(get(light.GetExposureAttr(), 0.0))
+        rgb = value * np.array(get(light.GetColorAttr(), (1.0, 1.0, 1.0)), np.float64)
+        if get(light.GetEnableColorTemperatureAttr(), False):
+            rgb = rgb * np.array(UsdLux.BlackbodyTemperatureAsRgb(float(get(light.GetColorTemperatureAttr(), 6500.0))))
+        angle = float(get(UsdLux.DistantLight(prim).GetAngleAttr(), 0.53))
+        if angle > 0 and not get(light.GetNormalizeAttr(), False):
+            rgb = rgb * math.pi * math.sin(math.radians(min(angle, 180.0)) / 2.0) ** 2
+        matrix = UsdGeom.Xformable(prim).ComputeLocalToWorldTransform(time)
+        z = np.array(matrix.TransformDir(Gf.Vec3d(0.0, 0.0, 1.0)))
+        base = DistantLight(z / np.linalg.norm(z), rgb, angle, Region(0, 1, 0, 1), 0.0)
+        for out, factor in ((diffuse, get(light.GetDiffuseAttr(), 1.0)), (specular, get(light.GetSpecularAttr(), 1.0))):
+            if float(factor) > 0:
+                out.append(DistantLight(base.direction, rgb * float(factor), angle, base.region, 0.0))
+    return diffuse, specular
+
+
+def _dome_share(stage, source, time) -> tuple[float, float]:
+    """What of the dome still lights in ``stage``: its diffuse and specular factors (0 if off)."""
+    from pxr import UsdGeom, UsdLux
+
+    prim = stage.GetPrimAtPath(source.path)
+    if not prim or not prim.IsActive() or UsdGeom.Imageable(prim).ComputeVisibility(time) == UsdGeom.Tokens.invisible:
+        return 0.0, 0.0
+    light = UsdLux.LightAPI(prim)
+    shares = []
+    for attribute in (light.GetDiffuseAttr(), light.GetSpecularAttr()):
+        value = attribute.Get(time)
+        shares.append(1.0 if value is None else float(value))
+    return shares[0], shares[1]
+
+
+def _divided(lights: list, factor: float) -> list:
+    from dataclasses import replace
+
+    return [replace(light, illuminance=light.illuminance / factor) for light in lights] if factor > 0 else []
+
+
+def evaluate_rig(
+    stage_path: str,
+    rig_path: str | None = None,
+    *,
+    dome: str | None = None,
+    effects=None,
+    bad_texels: str = "zero",
+    colorspace: str | None = None,
+    time: float | None = None,
+) -> dict:
+    """
+    Errors of the rig layer ``rig_path`` (any rig: ours or not) against the
+    dome of ``stage_path``, effect by effect (:mod:`usdlightcut.evaluate`).
+
+    The rig is sublayered over the stage and read as a renderer reads
+    UsdLux: its DistantLights beside the dome (``<dome>_lightcut``) and
+    whatever of the dome still lights in the composition (hybrid mode keeps
+    its specular; add mode all of it).
+    """
+    from pxr import Sdf, Tf, Usd
+
+    from usdlightcut.convert import default_output_path, load_environment
+    from usdlightcut.errors import require_file
+    from usdlightcut.evaluate import EFFECTS, DomeReference
+    from usdlightcut.stage import default_time, open_stage, read_dome
+    from usdlightcut.writers import rig_scope_path
+
+    effects = EFFECTS if effects is None else tuple(effects)
+    unknown = sorted(set(effects) - set(EFFECTS))
+    if unknown:
+        raise BadInputError(f"unknown effect {unknown[0]!r}; choose from {', '.join(EFFECTS)}")
+    rig_path = rig_path or default_output_path(stage_path)
+    require_file(rig_path, "rig layer")
+    stage = open_stage(stage_path)
+    source = read_dome(stage, dome, time)
+    time = default_time(stage) if source.time is None else Usd.TimeCode(source.time)
+    root = Sdf.Layer.CreateAnonymous(".usda")
+    root.subLayerPaths.append(os.path.abspath(rig_path))
+    root.subLayerPaths.append(stage.GetRootLayer().identifier)
+    try:
+        composed = Usd.Stage.Open(root)
+    except Tf.ErrorException:
+        composed = None
+    if composed is None:
+        raise BadInputError(f"cannot open rig layer {rig_path!r}")
+    diffuse, specular = _rendered_lights(composed, rig_scope_path(source.path), time)
+    if not diffuse and not specular:
+        raise BadInputError(f"{rig_path!r} has no DistantLights under {rig_scope_path(source.path)}")
+    dome_diffuse, dome_specular = _dome_share(composed, source, time)
+    environment = load_environment(source, bad_texels=bad_texels, colorspace=colorspace)
+    reference = DomeReference(
+        environment.texture.rgb,
+        scale=source.radiance_scale,
+        rotation=source.rotation,
+        luminance_weights=environment.color_space[1],
+        up=world_up(source.up_axis),
+        effects=effects,
+    )
+    # Relative to what the dome gave in the source stage.
+    report = reference.evaluate(
+        _divided(diffuse, source.diffuse),
+        specular_lights=_divided(specular, source.specular),
+        dome_diffuse=dome_diffuse / source.diffuse if source.diffuse > 0 else 0.0,
+        dome_specular=dome_specular / source.specular if source.specular > 0 else 0.0,
+    )
+    report["rig"] = rig_path
+    report["dome"] = source.path
+    return report

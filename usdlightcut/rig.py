@@ -22,12 +22,12 @@ direction      1e-9
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import NamedTuple
 
 import numpy as np
 
-__all__ = ["Region", "DistantLight", "named_lights", "light_names", "significant", "rounded"]
+__all__ = ["Region", "DistantLight", "named_lights", "light_names", "rotated", "significant", "rounded"]
 
 
 class Region(NamedTuple):
@@ -82,6 +82,21 @@ class DistantLight:
         """``inputs:color``: E⊥ over its largest channel."""
         peak = self.intensity
         return self.illuminance / peak if peak > 0 else np.ones(3)
+
+
+def rotated(light: DistantLight, rotation: np.ndarray) -> DistantLight:
+    """
+    ``light`` with its direction turned by the 3×3 ``rotation``.
+
+    Examples
+    --------
+    >>> quarter = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    >>> light = DistantLight(np.array([1.0, 0.0, 0.0]), np.ones(3), 0.0, Region(0, 1, 0, 1), 1.0)
+    >>> rotated(light, quarter).direction.tolist()
+    [0.0, 1.0, 0.0]
+    """
+    direction = np.asarray(rotation, np.float64) @ light.direction
+    return replace(light, direction=direction / np.linalg.norm(direction))
 
 
 def light_names(count: int) -> list[str]:

@@ -7,6 +7,7 @@ the median cut runs on a latlong grid.
 """
 
 from usdlightcut.projection.latlong import (
+    block_sums,
     column_azimuths,
     direction_to_uv,
     row_polar_centres,
@@ -17,6 +18,7 @@ from usdlightcut.projection.latlong import (
 )
 
 __all__ = [
+    "block_sums",
     "column_azimuths",
     "direction_to_uv",
     "row_polar_centres",

@@ -37,6 +37,7 @@ __all__ = [
     "row_polar_edges",
     "column_azimuths",
     "row_polar_centres",
+    "block_sums",
 ]
 
 
@@ -168,3 +169,61 @@ def texel_directions(height: int, width: int) -> np.ndarray:
     v = (np.arange(height, dtype=np.float64) + 0.5) / height
     u = (np.arange(width, dtype=np.float64) + 0.5) / width
     return uv_to_direction(u[None, :], v[:, None])
+
+
+def block_sums(rgb: np.ndarray, row_weights: np.ndarray, block: int) -> tuple[np.ndarray, np.ndarray]:
+    """
+    Energy ``Σ e`` and vector irradiance ``Σ e·d`` of every ``block×block``
+    group of texels of a latlong map, with texel energy
+    ``e = rgb · row_weights[row]`` per channel: shapes ``(B, channels)`` and
+    ``(B, channels, 3)``, blocks in row-major order; edge blocks may be
+    smaller.
+
+    A latlong direction ``(sin θ sin φ, cos θ, −sin θ cos φ)`` is a row
+    factor times a column factor, and within a block of columns starting at
+    φ₀, ``sin(φ₀ + δ) = sin φ₀ cos δ + cos φ₀ sin δ`` (likewise cos) with the
+    same offsets δ in every block; so one matrix product with a fixed
+    ``(block, 3)`` basis reduces the columns (in the texture's own float
+    type: a block's 16 texels lose nothing that matters), a small one the
+    rows: O(W·H).
+
+    Examples
+    --------
+    A constant map as one block has no net direction; a texel's moment
+    is its energy times its direction:
+
+    >>> from usdlightcut.projection.latlong import row_solid_angles, texel_directions
+    >>> rgb, dw = np.ones((16, 32, 1)), row_solid_angles(16, 32)
+    >>> energy, moment = block_sums(rgb, dw, 32)
+    >>> bool(np.isclose(energy[0, 0], 4 * np.pi)), bool(np.allclose(moment, 0))
+    (True, True)
+    >>> energy, moment = block_sums(rgb, dw, 1)
+    >>> bool(np.allclose(moment[:, 0], (dw[:, None, None] * texel_directions(16, 32)).reshape(-1, 3)))
+    True
+    """
+    height, width, channels = rgb.shape
+    rows, columns = -(-height // block), -(-width // block)
+    pad = columns * block - width
+    if pad:
+        rgb = np.pad(rgb, ((0, 0), (0, pad), (0, 0)))
+    offset = (2.0 * np.pi / width) * np.arange(block)
+    basis = np.stack([np.ones(block), np.cos(offset), np.sin(offset)], axis=1).astype(rgb.dtype)
+    # (H, columns, channels, block) @ (block, 3): Σ over the block with [1, cos δ, sin δ].
+    reduced = np.matmul(rgb.reshape(height, columns, block, channels).transpose(0, 1, 3, 2), basis)
+    reduced = reduced.astype(np.float64) * np.asarray(row_weights, np.float64)[:, None, None, None]
+    start = column_azimuths(width)[::block][:columns]
+    sin0, cos0 = np.sin(start)[None, :, None], np.cos(start)[None, :, None]
+    plain = reduced[..., 0]
+    sines = sin0 * reduced[..., 1] + cos0 * reduced[..., 2]  # Σ e sin φ
+    cosines = cos0 * reduced[..., 1] - sin0 * reduced[..., 2]  # Σ e cos φ
+    theta = row_polar_centres(height)
+    row_start = np.arange(0, height, block)
+
+    def by_rows(values: np.ndarray, weights: np.ndarray) -> np.ndarray:
+        return np.add.reduceat(values * weights[:, None, None], row_start, axis=0)
+
+    x = by_rows(sines, np.sin(theta))
+    y = by_rows(plain, np.cos(theta))
+    z = -by_rows(cosines, np.sin(theta))
+    energy = by_rows(plain, np.ones(height)).reshape(rows * columns, channels)
+    return energy, np.stack([x, y, z], axis=-1).reshape(rows * columns, channels, 3)
