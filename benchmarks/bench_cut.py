@@ -12,8 +12,10 @@ compressed, the common case) to a temporary folder, then measures in one run:
     (:func:`usdlightcut.cut_environment`).
 
 Prints each time and its ratio to the decode time (the median of
-``--repeat`` runs each). Target: cut ≤ 1× decode at every N. Ratios, not
-seconds, are the result: this machine is shared and noisy.
+``--repeat`` runs each). Target: the median cut (``--method debevec2005``)
+≤ 1× decode at every N. Then the default method, the cut plus the
+irradiance fit (:mod:`usdlightcut.refit`), for what its accuracy costs.
+Ratios, not seconds, are the result: this machine is shared and noisy.
 """
 
 from __future__ import annotations
@@ -66,14 +68,18 @@ def main(argv=None) -> int:
         decode = timed(lambda: load_texture(path), args.repeat)
         rgb = load_texture(path).rgb
         print(f"map {rgb.shape[1]}x{rgb.shape[0]} float32 RGB, ZIP ({os.path.getsize(path) / 2**20:.1f} MiB)")
-        print(f"{'step':<12}{'seconds':>10}{'÷ decode':>10}")
-        print(f"{'decode':<12}{decode:>10.3f}{1.0:>10.2f}")
+        print(f"{'step':<26}{'seconds':>10}{'÷ decode':>10}")
+        print(f"{'decode':<26}{decode:>10.3f}{1.0:>10.2f}")
         worst = 0.0
         for n in (16, 64, 256, 1024):
-            seconds = timed(lambda: cut_environment(rgb, n), args.repeat)
+            seconds = timed(lambda: cut_environment(rgb, n, method="debevec2005"), args.repeat)
             worst = max(worst, seconds / decode)
-            print(f"{'cut N=' + str(n):<12}{seconds:>10.3f}{seconds / decode:>10.2f}")
-        print(f"worst cut/decode ratio {worst:.2f} (target <= 1.00): {'met' if worst <= 1.0 else 'NOT met'}")
+            print(f"{'median cut N=' + str(n):<26}{seconds:>10.3f}{seconds / decode:>10.2f}")
+        print(f"worst median cut/decode ratio {worst:.2f} (target <= 1.00): {'met' if worst <= 1.0 else 'NOT met'}")
+        # The default method adds the irradiance fit: what accuracy costs.
+        for n in (16, 64, 256, 1024):
+            seconds = timed(lambda: cut_environment(rgb, n), 1 if n > 256 else args.repeat)
+            print(f"{'cut + irradiance fit N=' + str(n):<26}{seconds:>10.3f}{seconds / decode:>10.2f}")
     return 0
 
 

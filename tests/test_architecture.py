@@ -10,7 +10,7 @@ import pytest
 from conftest import REPO
 
 PACKAGE = os.path.join(REPO, "usdlightcut")
-ALGORITHM = ["projection", "sampling", "lights.py", "rig.py", "evaluate.py"]
+ALGORITHM = ["projection", "sampling", "lights.py", "refit.py", "methods.py", "rig.py", "evaluate.py"]
 #: The pipeline and the command line tie both sides together.
 ORCHESTRATION = {"convert.py", "cli.py", "pipeline.py", "diff.py", "pyblish_plugins.py", "__init__.py", "__main__.py"}
 
@@ -58,7 +58,8 @@ def test_the_usd_side_is_what_we_think():
 
 @pytest.mark.parametrize("path", list(usd_modules()), ids=os.path.basename)
 def test_usd_modules_do_not_import_the_algorithm(path):
-    forbidden = ("usdlightcut.sampling", "usdlightcut.lights", "usdlightcut.projection", "usdlightcut.evaluate")
+    forbidden = ("usdlightcut.sampling", "usdlightcut.lights", "usdlightcut.projection", "usdlightcut.evaluate",
+                 "usdlightcut.refit", "usdlightcut.methods")
     assert not [name for name in imports(path) if name.startswith(forbidden)]
 
 

@@ -2,18 +2,19 @@
 usdlightcut: a USD DomeLight's environment as a rig of DistantLights.
 
 Reads a dome's HDR environment from a USD stage, cuts it into regions of
-equal energy (Debevec's median cut) and authors one DistantLight per region
-in a new, non-destructive layer.
+equal energy (Debevec's median cut), makes one DistantLight per region,
+fits them to the dome's irradiance and authors them in a new,
+non-destructive layer.
 
 The data flow, one module each::
 
-    stage      → texture → projection → sampling → lights → writers
-    (USD read)   (EXR)     (latlong)    (median    (E⊥,     (USD layer)
-                                         cut)       angle)
+    stage      → texture → projection → sampling → lights → refit      → writers
+    (USD read)   (EXR)     (latlong)    (median    (E⊥,     (irradiance   (USD layer)
+                                         cut)       angle)   fit)
 
 and :mod:`usdlightcut.evaluate` for the error of a rig. ``projection``,
-``sampling``, ``lights`` and ``evaluate`` know nothing of USD; ``stage`` and
-``writers`` know nothing of the cut.
+``sampling``, ``lights``, ``refit`` and ``evaluate`` know nothing of USD;
+``stage`` and ``writers`` know nothing of the cut.
 
 Public API
 ----------
@@ -21,6 +22,7 @@ Public API
 -   :func:`cut_environment`: the USD-free core on a numpy texture.
 -   :func:`check_rig` / :func:`publish`: is a rig up to date; the publishing
     hook's idempotent regeneration.
+-   :func:`evaluate_rig`: a rig's error against its dome, effect by effect.
 -   :class:`BadInputError`: every input problem, as one line.
 """
 
@@ -44,7 +46,7 @@ _register_plugins()
 
 from usdlightcut.convert import DEFAULT_N, Conversion, CutResult, convert, cut_environment  # noqa: E402
 from usdlightcut.errors import BadInputError  # noqa: E402
-from usdlightcut.pipeline import CheckResult, PublishResult, check_rig, publish  # noqa: E402
+from usdlightcut.pipeline import CheckResult, PublishResult, check_rig, evaluate_rig, publish  # noqa: E402
 from usdlightcut.rig import DistantLight  # noqa: E402
 from usdlightcut.methods import METHODS  # noqa: E402
 from usdlightcut.sampling import SAMPLING_METHODS  # noqa: E402
@@ -54,6 +56,7 @@ __all__ = [
     "CheckResult",
     "PublishResult",
     "check_rig",
+    "evaluate_rig",
     "publish",
     "Conversion",
     "CutResult",

@@ -83,6 +83,8 @@ GLOSSY_NORMALS = 96
 DIFFUSE_CELLS = 1 << 17
 GLOSSY_CELLS = 1 << 15
 SHADOW_CELLS = 1 << 19
+#: Blocks for the variance of dome sampling (a ratio, not a small error).
+RENDER_COST_CELLS = 1 << 13
 #: Directions per cone light where visibility or a BRDF varies across it.
 CONE_SAMPLES = 64
 
@@ -165,13 +167,13 @@ def environment_irradiance(
     block = max(1, int(block))
     _, moment = _blocks(rgb, scale, block)
     normals_local = np.asarray(normals, np.float64) @ rotation  # n·(R m) = (Rᵀn)·m
+    # Channel-major moments: one product per chunk of normals.
+    by_channel = np.ascontiguousarray(moment.transpose(2, 1, 0).reshape(3, -1))
     result = np.zeros((len(normals_local), 3))
-    for start in range(0, len(normals_local), 64):  # 64 normals at a time stay in cache
-        chunk = normals_local[start : start + 64]
-        for channel in range(3):
-            projected = chunk @ moment[:, channel, :].T
-            np.maximum(projected, 0.0, out=projected)
-            result[start : start + 64, channel] = projected.sum(axis=1)
+    for start in range(0, len(normals_local), 32):  # 32 normals at a time stay in cache
+        projected = normals_local[start : start + 32] @ by_channel
+        np.maximum(projected, 0.0, out=projected)
+        result[start : start + 32] = projected.reshape(len(projected), 3, -1).sum(axis=2)
     block_angle = block * math.pi / rgb.shape[0]
     bound = math.sin(min(block_angle * math.sqrt(2.0), math.pi / 2)) if block > 1 else 0.0
     return result, bound
@@ -433,7 +435,7 @@ def dome_samples_for_error(rgb, error, *, scale, rotation, luminance_weights, no
     """
     normals = sphere_normals(DIFFUSE_NORMALS) if normals is None else normals
     return _samples_for(_sampling_moments(rgb, normals, scale=scale, rotation=rotation,
-                                          luminance_weights=luminance_weights), error)
+                                          luminance_weights=luminance_weights, cells=RENDER_COST_CELLS), error)
 
 
 # --- the report -----------------------------------------------------------
@@ -493,7 +495,7 @@ class DomeReference:
                 "quarterBlocksChange": irradiance_error(self.diffuse, coarse)["relRMS"],
                 "bound": bound * self.energy / rms if rms > 0 else 0.0,
             }
-            self._render_cost = _sampling_moments(rgb, self.normals, **kw)
+            self._render_cost = _sampling_moments(rgb, self.normals, cells=RENDER_COST_CELLS, **kw)
         if "glossy" in self.effects:
             self.configurations = glossy_configurations()
             self.glossy = {}

@@ -1,0 +1,262 @@
+"""
+The evaluator against closed forms, and the irradiance fit against the
+plain median cut.
+
+Closed forms used (derived here, not taken from the package):
+
+-   Constant dome of radiance L: irradiance πL for every normal.
+-   Ground point at distance D from the centre of a unit sphere resting on
+    the ground: the sphere hides a cap of half-angle σ, sin σ = 1/D, whose
+    axis makes cos θ = 1/D with the ground normal; as cos θ = sin σ the cap
+    lies wholly above the horizon, touching it, and hides πL sin²σ cos θ.
+    So E = πL (1 − 1/D³).
+-   GGX (Fresnel 1, height-correlated Smith) seen along the normal, v = n,
+    under a constant dome: l ↔ h with dl = 4 (v·h) dh, l above the horizon
+    ⇔ θh < 45°, Λ(v) = 0, so L_o / L = 2π ∫₀^{π/4} D(θ) cos θ sin θ /
+    (1 + Λ(2θ)) dθ — a 1-D integral, done by Gauss–Legendre quadrature.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from conftest import REPO, SAMPLES, reference_direction, reference_solid_angles
+from usdlightcut import cut_environment
+from usdlightcut.evaluate import (
+    DomeReference,
+    environment_glossy,
+    environment_irradiance,
+    environment_shadow,
+    ground_points,
+    irradiance_error,
+    lights_irradiance,
+    sphere_normals,
+)
+from usdlightcut.refit import cap_irradiance
+from usdlightcut.rig import DistantLight, Region
+from usdlightcut.sampling import BT709_LUMINANCE
+
+REFEREE = os.path.join(REPO, "..", "shared", "tools", "check_rig.py")
+UNIT = dict(scale=np.ones(3), rotation=np.eye(3), luminance_weights=BT709_LUMINANCE)
+
+
+def point_sources(height=64, width=128, texels=((10, 20), (30, 77), (50, 100), (5, 3), (40, 64))):
+    """A black map with a few lit texels, and the lights that are exactly it."""
+    rgb = np.zeros((height, width, 3), np.float32)
+    dw = reference_solid_angles(height, width)
+    lights = []
+    for k, (j, i) in enumerate(texels):
+        colour = np.array([1.0 + k, 2.0, 0.5 + 0.25 * k], np.float32) * 100.0
+        rgb[j, i] = colour
+        lights.append(DistantLight(reference_direction(i, j, height, width), colour.astype(float) * dw[j], 0.0,
+                                   Region(j, j + 1, i, i + 1), 0.0))
+    return rgb, lights
+
+
+class TestEvaluatorClosedForms:
+    def test_exact_distant_sources_have_no_error_in_any_effect(self):
+        rgb, lights = point_sources()
+        report = DomeReference(rgb, **UNIT).evaluate(lights)
+        assert report["energy"] == pytest.approx(1.0, abs=1e-12)
+        assert report["diffuse"]["relRMS"] < 1e-12 and max(report["diffuse"]["relRMSrgb"]) < 1e-12
+        for error in report["glossy"].values():
+            assert error["relRMS"] < 1e-12
+        assert report["shadow"]["relRMS"] < 1e-12
+
+    def test_a_wrong_rig_is_seen_as_wrong(self):
+        rgb, lights = point_sources()
+        moved = [DistantLight(-light.direction, light.illuminance, 0.0, light.region, 0.0) for light in lights]
+        report = DomeReference(rgb, **UNIT).evaluate(moved)
+        assert report["energy"] == pytest.approx(1.0, abs=1e-12)
+        assert report["diffuse"]["relRMS"] > 0.5 and report["shadow"]["relRMS"] > 0.5
+
+    def test_constant_dome_diffuse_is_pi_L(self):
+        normals = sphere_normals(300)
+        irradiance, _ = environment_irradiance(np.full((128, 256, 3), 2.0, np.float32), normals, block=2)
+        np.testing.assert_allclose(irradiance, 2.0 * math.pi, rtol=1e-3)
+
+    def test_constant_dome_shadow_of_a_resting_sphere(self):
+        radiance = 1.5
+        up = np.array([0.0, 1.0, 0.0])
+        points, centre = ground_points(up)
+        got = environment_shadow(np.full((256, 512, 3), radiance, np.float32), points, up, centre, **UNIT)
+        distance = np.linalg.norm(points - centre, axis=1)
+        expected = math.pi * radiance * (1.0 - 1.0 / distance**3)
+        np.testing.assert_allclose(got[:, 1], expected, rtol=1e-2)
+
+    @pytest.mark.parametrize("alpha", [0.2, 0.5, 0.8])
+    def test_constant_dome_glossy_seen_along_the_normal(self, alpha):
+        nodes, weights = np.polynomial.legendre.leggauss(400)
+        theta = (nodes + 1.0) * math.pi / 8.0  # [0, π/4]
+        a2 = alpha * alpha
+        distribution = a2 / (math.pi * (np.cos(theta) ** 2 * (a2 - 1.0) + 1.0) ** 2)
+        tan_l = np.tan(2.0 * theta)
+        smith = 0.5 * (-1.0 + np.sqrt(1.0 + a2 * tan_l**2))
+        integrand = distribution * np.cos(theta) * np.sin(theta) / (1.0 + smith)
+        albedo = 2.0 * math.pi * (math.pi / 8.0) * (weights @ integrand)
+        normals = sphere_normals(12)
+        got = environment_glossy(np.full((256, 512, 3), 3.0, np.float32), normals, normals, alpha, **UNIT)
+        np.testing.assert_allclose(got, 3.0 * albedo, rtol=2e-3)
+        assert 0.3 < albedo < 1.0  # masking and the horizon lose light, nothing gains
+
+    def test_cap_kernel_matches_sampling_across_the_horizon(self):
+        rng = np.random.default_rng(1)
+        sigma = math.radians(5.0)
+        cos_t = 1.0 - (1.0 - math.cos(sigma)) * rng.random(400_000)
+        sin_t, phi = np.sqrt(1.0 - cos_t**2), 2.0 * math.pi * rng.random(400_000)
+        directions = np.stack([sin_t * np.cos(phi), sin_t * np.sin(phi), cos_t], 1)
+        for c in (-0.08, -0.03, 0.0, 0.04, 0.3):
+            normal = np.array([math.sqrt(1 - c * c), 0.0, c])
+            sampled = np.maximum(directions @ normal, 0).mean() * 2.0 / (1.0 + math.cos(sigma))
+            assert cap_irradiance(np.array([c]), np.array([sigma]))[0] == pytest.approx(sampled, abs=2e-4)
+
+    def test_render_cost_of_a_constant_dome(self):
+        report = DomeReference(np.ones((64, 128, 3), np.float32), effects=("diffuse",), **UNIT).evaluate(
+            [DistantLight(np.array([0.0, 1.0, 0.0]), np.full(3, 4 * math.pi), 0.0, Region(0, 1, 0, 1), 1.0)]
+        )
+        # One sample's relative variance is 5/3 (see dome_samples_for_error).
+        error = report["diffuse"]["relRMS"]
+        samples = report["renderCost"]["domeSamplesForEqualDiffuseError"]
+        assert samples == pytest.approx(5.0 / 3.0 / error**2, rel=2e-3)
+
+    def test_effects_not_asked_for_are_not_computed(self, monkeypatch):
+        import usdlightcut.evaluate as evaluate
+
+        def refuse(*args, **kwargs):
+            raise AssertionError("not asked for")
+
+        monkeypatch.setattr(evaluate, "environment_glossy", refuse)
+        monkeypatch.setattr(evaluate, "environment_shadow", refuse)
+        rgb, lights = point_sources()
+        report = DomeReference(rgb, effects=("diffuse",), **UNIT).evaluate(lights)
+        assert set(report) == {"energy", "diffuse", "renderCost", "aggregation"}
+
+
+def sun_and_sky(height=128, width=256):
+    """Sky 1, ground 0.25, a 3°-radius sun of 2000 at 40° elevation."""
+    v = (np.arange(height) + 0.5) / height
+    rgb = np.where(v < 0.5, 1.0, 0.25)[:, None, None] * np.ones((height, width, 3))
+    sun = np.array([math.cos(math.radians(40)) * math.sin(1.0), math.sin(math.radians(40)),
+                    -math.cos(math.radians(40)) * math.cos(1.0)])
+    d = np.array([[reference_direction(i, j, height, width) for i in range(width)] for j in range(height)])
+    rgb[d @ sun > math.cos(math.radians(3.0))] = 2000.0
+    return rgb.astype(np.float32)
+
+
+class TestIrradianceFit:
+    @pytest.fixture(scope="class")
+    @classmethod
+    def sky(cls):
+        return sun_and_sky()
+
+    @pytest.mark.parametrize("n", [4, 16, 64])
+    def test_beats_the_median_cut_and_keeps_energy(self, sky, n):
+        normals = sphere_normals(800)
+        truth, _ = environment_irradiance(sky, normals)
+        fitted = cut_environment(sky, n)
+        plain = cut_environment(sky, n, method="debevec2005")
+        fit_error = irradiance_error(truth, lights_irradiance(fitted.lights, normals))["relRMS"]
+        plain_error = irradiance_error(truth, lights_irradiance(plain.lights, normals))["relRMS"]
+        assert fit_error < plain_error / 3
+        total = np.sum([light.illuminance for light in fitted.lights], axis=0)
+        expected = np.sum([light.illuminance for light in plain.lights], axis=0)
+        np.testing.assert_allclose(total, expected, rtol=1e-12)
+        assert fitted.regions == plain.regions and "irradiance fit" in fitted.timings
+
+    def test_rotation_turns_the_fitted_rig_exactly(self, sky):
+        angle = 0.7
+        rotation = np.array([[math.cos(angle), 0, math.sin(angle)], [0, 1, 0], [-math.sin(angle), 0, math.cos(angle)]])
+        local = cut_environment(sky, 16).lights
+        world = cut_environment(sky, 16, rotation=rotation).lights
+        for a, b in zip(local, world):
+            np.testing.assert_allclose(rotation @ a.direction, b.direction, atol=1e-12)
+            np.testing.assert_allclose(a.illuminance, b.illuminance, rtol=1e-12)
+
+    def test_a_lone_sun_stays_where_it_is(self):
+        height, width = 64, 128
+        rgb = np.full((height, width, 3), 0.01, np.float32)
+        rgb[20, 37] = 5.0e5
+        lights = cut_environment(rgb, 8).lights
+        brightest = max(lights, key=lambda light: light.illuminance[1])
+        error = math.degrees(math.acos(min(1.0, brightest.direction @ reference_direction(37, 20, height, width))))
+        assert error < 0.1 * 180.0 / height  # a tenth of a texel
+
+    def test_same_input_same_lights(self, sky):
+        a, b = cut_environment(sky, 32).lights, cut_environment(sky.copy(), 32).lights
+        for x, y in zip(a, b):
+            assert np.array_equal(x.direction, y.direction) and np.array_equal(x.illuminance, y.illuminance)
+
+
+@pytest.fixture
+def sample_copy_of(tmp_path):
+    """``sample_copy_of(name)``: the stage of a copy of that sample folder."""
+    import shutil
+
+    def copy(name: str) -> str:
+        shutil.copytree(os.path.join(SAMPLES, name), tmp_path / name)
+        return str(tmp_path / name / "stage.usda")
+
+    return copy
+
+
+def run(*arguments):
+    return subprocess.run([sys.executable, "-m", "usdlightcut", *map(str, arguments)], capture_output=True, text=True)
+
+
+class TestCommandLine:
+    def test_evaluate_prints_every_effect(self, tmp_path):
+        stage = os.path.join(SAMPLES, "sun_sky", "stage.usda")
+        process = run("evaluate", stage, "--json")
+        assert process.returncode == 0, process.stderr
+        report = json.loads(process.stdout)
+        assert set(report["glossy"]) == {"0.2", "0.5", "0.8"}
+        assert abs(report["energy"] - 1.0) < 1e-6 and report["diffuse"]["relRMS"] < 0.002
+        assert report["renderCost"]["lights"] == 64
+        text = run("evaluate", stage, "--effects", "diffuse")
+        assert text.returncode == 0 and "diffuse" in text.stdout and "glossy" not in text.stdout
+
+    def test_evaluate_bad_input(self, tmp_path):
+        stage = os.path.join(SAMPLES, "sun_sky", "stage.usda")
+        missing = run("evaluate", stage, tmp_path / "none.usda")
+        assert missing.returncode == 2 and missing.stderr.count("\n") == 1 and "Traceback" not in missing.stderr
+        assert run("evaluate", stage, "--effects", "sparkle").returncode == 2
+
+    def test_report_after_converting_and_what_the_dome_modes_do(self, sample_copy_of):
+        stage = sample_copy_of("sun_sky")
+        reports = {}
+        for mode, effects in (("replace", "diffuse"), ("hybrid", "diffuse,glossy"), ("add", "diffuse")):
+            out = stage.replace("stage.usda", f"{mode}.usda")
+            process = run(stage, "--dome-mode", mode, "-o", out, "--report", effects, "--json")
+            assert process.returncode == 0, process.stderr
+            reports[mode] = json.loads(process.stdout)["evaluation"]
+        assert reports["replace"]["diffuse"]["relRMS"] < 0.002 and "glossy" not in reports["replace"]
+        # Hybrid: the dome keeps its specular, the lights have none.
+        assert all(error["relRMS"] < 1e-12 for error in reports["hybrid"]["glossy"].values())
+        assert reports["hybrid"]["diffuse"]["relRMS"] == pytest.approx(reports["replace"]["diffuse"]["relRMS"], rel=1e-6)
+        # Add: the dome's light counted twice.
+        assert reports["add"]["diffuse"]["relRMS"] == pytest.approx(1.0, abs=0.01)
+        text = run(stage, "-o", stage.replace("stage.usda", "t.usda"), "--report", "shadow")
+        assert text.returncode == 0 and "shadow (sphere)" in text.stdout and "glossy" not in text.stdout
+
+
+@pytest.mark.skipif(not os.path.exists(REFEREE), reason="the shared referee (../shared/tools/check_rig.py) is not beside this checkout")
+@pytest.mark.parametrize("name", ["courtyard", "studio", "sunset"])
+def test_our_evaluator_agrees_with_the_referee(name):
+    from usdlightcut.pipeline import evaluate_rig
+
+    folder = os.path.join(SAMPLES, name)
+    stage, rig = os.path.join(folder, "stage.usda"), os.path.join(folder, "stage.lightcut.usda")
+    process = subprocess.run([sys.executable, REFEREE, stage, rig, "--json"], capture_output=True, text=True)
+    referee = json.loads(process.stdout.splitlines()[0])
+    ours = evaluate_rig(stage, rig, effects=("diffuse",))
+    assert ours["diffuse"]["relRMS"] == pytest.approx(referee["relRMS"], rel=0.10)
+    assert ours["energy"] == pytest.approx(referee["energy"], abs=1e-6)
+    # The acceptance bar of the default method at N = 64.
+    assert referee["relRMS"] <= 0.0035 and ours["diffuse"]["relRMS"] <= 0.0035
