@@ -50,9 +50,10 @@ class TestWeights:
         np.testing.assert_allclose(luminance_weights_from_chromaticities(ACESCG_CHROMATICITIES),
                                    luminance_weights("ACEScg"), atol=2e-4)
 
-    def test_negative_weights_and_unknown_names_are_refused(self):
-        with pytest.raises(BadInputError, match="negative weight"):
-            luminance_weights("ACES2065-1")
+    def test_a_negative_weight_is_set_to_zero_and_unknown_names_are_refused(self):
+        # ACES2065-1: Y = 0.3439664 R + 0.7281661 G − 0.0721325 B (SMPTE ST 2065-1).
+        np.testing.assert_allclose(luminance_weights("ACES2065-1"),
+                                   np.array([0.3439664, 0.7281661, 0.0]) / (0.3439664 + 0.7281661), atol=1e-6)
         with pytest.raises(BadInputError, match="unknown colour space"):
             luminance_weights("rec709-ish")
 
@@ -93,5 +94,8 @@ class TestConversion:
         layer = Sdf.Layer.OpenAsAnonymous(result.output_path)
         color = layer.GetAttributeAtPath("/World/Sky_lightcut/light_000.inputs:color")
         assert color.GetInfo("colorSpace") == "lin_ap1_scene"  # the Gf.ColorSpace name
-        with pytest.raises(BadInputError, match="negative weight"):
-            convert(path, n=2, colorspace="ACES2065-1")
+        result = convert(path, n=2, colorspace="ACES2065-1")
+        layer = Sdf.Layer.OpenAsAnonymous(result.output_path)
+        assert layer.GetAttributeAtPath("/World/Sky_lightcut/light_000.inputs:color").GetInfo("colorSpace") == "lin_ap0_scene"
+        total = np.sum([light.illuminance for light in result.lights], axis=0)
+        np.testing.assert_allclose(total, reference_integral(saturated_map()), rtol=1e-9)  # every channel kept

@@ -19,9 +19,13 @@ metadata (its ``Gf.ColorSpace`` name, e.g. ``lin_ap1_scene``) on every
 light's ``inputs:color``; a space known only from EXR chromaticities gets
 no label.
 
-Spaces whose luminance has a negative weight (ACES2065-1's blue) are
-refused: a texel could then carry negative "energy"; convert such
-textures to ACEScg first.
+A space whose luminance has a negative weight (ACES2065-1's blue primary
+lies outside the spectral locus, with Y < 0) is balanced with that weight
+set to 0 and the others renormalised (for ACES2065-1: 0.321, 0.679, 0): a
+texel must never carry negative "energy" in the cut or the fit. Only the
+balance (which texels share a region) and the fit's luminance objective
+use the weights; every light still carries the RGB sums of its texels, and
+the fit keeps every channel's energy, so nothing is lost.
 """
 
 from __future__ import annotations
@@ -44,6 +48,7 @@ USD_LABELS = {
     "ITU-R BT.709": "lin_rec709_scene",
     "ACEScg": "lin_ap1_scene",
     "ITU-R BT.2020": "lin_rec2020_scene",
+    "ACES2065-1": "lin_ap0_scene",
     "P3-D65": "lin_p3d65_scene",
 }
 
@@ -85,12 +90,10 @@ def _colour():
 
 
 def _checked(weights: np.ndarray, name: str) -> np.ndarray:
-    weights = np.asarray(weights, np.float64)
-    if np.any(weights < 0):
-        raise BadInputError(
-            f"colour space {name}: its luminance has a negative weight {weights.round(4).tolist()}; "
-            "convert the texture to ACEScg"
-        )
+    """The Y row as balancing weights: negative weights to 0, the rest summing to 1."""
+    weights = np.maximum(np.asarray(weights, np.float64), 0.0)
+    if not weights.sum() > 0:
+        raise BadInputError(f"colour space {name}: its luminance weights are not positive")
     return weights / weights.sum()
 
 
@@ -104,6 +107,8 @@ def luminance_weights(name: str) -> np.ndarray:
     [0.2126, 0.7152, 0.0722]
     >>> luminance_weights("ACEScg").round(4).tolist()
     [0.2722, 0.6741, 0.0537]
+    >>> luminance_weights("ACES2065-1").round(4).tolist()  # Y = 0.344 R + 0.728 G − 0.072 B
+    [0.3208, 0.6792, 0.0]
     """
     key = name.lower()
     if key == DEFAULT_COLOR_SPACE:
