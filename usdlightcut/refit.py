@@ -81,7 +81,7 @@ TARGET_CELLS = 1 << 13
 
 #: Most lights whose directions are fitted (3N unknowns, dense normal
 #: equations: the cost grows as K·N²).
-MOVE_LIMIT = 128
+MOVE_LIMIT = 256
 
 #: Levenberg–Marquardt limits: 20 steps give all but ~5 % of the gain of 60
 #: on the shared HDRIs at N = 64, in a third of the time.
@@ -89,7 +89,7 @@ _ITERATIONS = 20
 _RELATIVE_GAIN = 1e-6
 
 #: Accelerated projected-gradient steps of the (convex) weight fit.
-_WEIGHT_ITERATIONS = 300
+_WEIGHT_ITERATIONS = 150
 
 
 def fit_normals(count: int = FIT_NORMALS) -> np.ndarray:
@@ -159,12 +159,19 @@ def irradiance_target(
     _, moments = block_sums(rgb, row_solid_angles(height, width), block_size(height, width, cells))
     moments *= scale[None, :, None]
     moments = moments[np.any(moments != 0.0, axis=(1, 2))]
-    by_channel = np.ascontiguousarray(moments.transpose(2, 1, 0).reshape(3, -1))  # (xyz, 3·B)
+    # float32 products summed in float64: the target's own error (blocks) is
+    # 1e-4, far above float32's 1e-7, and the products are the cost.
+    # Scaled to at most 1 first: a dome of exposure 200 must not overflow float32.
+    peak = float(np.abs(moments).max()) if moments.size else 0.0
+    peak = peak if peak > 0 else 1.0
+    by_channel = np.ascontiguousarray((moments / peak).transpose(2, 1, 0).reshape(3, -1)).astype(np.float32)
+    normals32 = normals.astype(np.float32)
     irradiance = np.empty((len(normals), 3))
     for start in range(0, len(normals), 64):  # 64 normals at a time stay in cache
-        projected = normals[start : start + 64] @ by_channel
+        projected = normals32[start : start + 64] @ by_channel
         np.maximum(projected, 0.0, out=projected)
-        irradiance[start : start + 64] = projected.reshape(len(projected), 3, -1).sum(axis=2)
+        irradiance[start : start + 64] = projected.reshape(len(projected), 3, -1).sum(axis=2, dtype=np.float64)
+    irradiance *= peak
     return IrradianceTarget(normals, irradiance, np.asarray(luminance_weights, np.float64))
 
 
@@ -299,6 +306,8 @@ def _fit(
 
 def _project_to_simplex(values: np.ndarray, total: float) -> np.ndarray:
     """Nearest point of ``{w ≥ 0, Σ w = total}`` (Duchi et al. 2008, fig. 1)."""
+    if not np.all(np.isfinite(values)):
+        return np.full_like(values, np.nan)  # refit_lights then keeps the median cut's lights
     ordered = np.sort(values)[::-1]
     excess = np.cumsum(ordered) - total
     index = np.arange(1, len(values) + 1)
@@ -394,6 +403,8 @@ def refit_lights(
                 fitted[:, channel] = _fit_weights(
                     kernel, channels[:, channel], float(energy[channel]), start[:, channel]
                 )
+    if not (np.all(np.isfinite(fitted)) and np.all(np.isfinite(directions))):
+        return list(lights)  # a numerical failure must not cost the rig: keep the median cut's
     captured = float((fitted @ weights).sum())
     return [
         replace(
@@ -421,7 +432,14 @@ def refit_environment(
     """
     count = len(lights)
     move = count <= MOVE_LIMIT
-    normals = fit_normals(max(FIT_NORMALS, 4 * count))
-    cells = max(TARGET_CELLS, 32 * count)
-    target = irradiance_target(rgb, scale=scale, luminance_weights=luminance_weights, normals=normals, cells=cells)
+    # Measured on the samples: beyond 64 lights the fit needs more normals
+    # than unknowns by a wider margin (2048 for up to 256 lights, else it
+    # fits the normals rather than the sphere) and a finer target (its own
+    # error must stay below the rig's: 256 blocks per light).
+    if count <= 64:
+        normals, cells = FIT_NORMALS, TARGET_CELLS
+    else:
+        normals, cells = max(2 * FIT_NORMALS, 4 * count), 256 * count
+    target = irradiance_target(rgb, scale=scale, luminance_weights=luminance_weights,
+                               normals=fit_normals(normals), cells=cells)
     return refit_lights(lights, target, move=move)
