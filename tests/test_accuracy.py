@@ -260,3 +260,56 @@ def test_our_evaluator_agrees_with_the_referee(name):
     assert ours["energy"] == pytest.approx(referee["energy"], abs=1e-6)
     # The acceptance bar of the default method at N = 64.
     assert referee["relRMS"] <= 0.0035 and ours["diffuse"]["relRMS"] <= 0.0035
+
+
+class TestReadingRigsLikeARenderer:
+    """`evaluate` reads any rig: the same light authored another way must measure the same."""
+
+    def test_exposure_normalize_and_multipliers_are_read(self, sample_copy_of):
+        from pxr import Sdf
+        from usdlightcut.pipeline import evaluate_rig
+
+        stage = sample_copy_of("sun_sky")
+        golden = evaluate_rig(stage, effects=("diffuse",))["diffuse"]["relRMS"]
+
+        def same_light_other_units(spec):
+            intensity = spec.attributes["inputs:intensity"].default
+            angle = math.radians(spec.attributes["inputs:angle"].default)
+            # normalize off: intensity is radiance, E⊥ = L·π·sin²(angle/2); and exposure 1 halves it.
+            spec.attributes["inputs:normalize"].default = False
+            spec.attributes["inputs:intensity"].default = intensity / (math.pi * math.sin(angle / 2) ** 2) / 2.0
+            Sdf.AttributeSpec(spec, "inputs:exposure", Sdf.ValueTypeNames.Float).default = 1.0
+
+        rig = stage.replace("stage.usda", "stage.lightcut.usda")
+        layer = Sdf.Layer.FindOrOpen(rig)
+        brightest = [spec for spec in _walk(layer.pseudoRoot) if spec.typeName == "DistantLight"][0]
+        same_light_other_units(brightest)
+        layer.Save()
+        assert evaluate_rig(stage, effects=("diffuse",))["diffuse"]["relRMS"] == pytest.approx(golden, rel=1e-3)
+        # A diffuse multiplier of 0 on the brightest light is seen (it carries a few % of the light).
+        Sdf.AttributeSpec(brightest, "inputs:diffuse", Sdf.ValueTypeNames.Float).default = 0.0
+        layer.Save()
+        assert evaluate_rig(stage, effects=("diffuse",))["diffuse"]["relRMS"] > 10 * golden
+
+    def test_a_light_that_is_not_a_light_is_bad_input(self, sample_copy_of):
+        from pxr import Sdf
+
+        stage = sample_copy_of("sun_sky")
+        rig = stage.replace("stage.usda", "stage.lightcut.usda")
+        layer = Sdf.Layer.FindOrOpen(rig)
+        light = [spec for spec in _walk(layer.pseudoRoot) if spec.typeName == "DistantLight"][0]
+        light.attributes["inputs:intensity"].default = float("nan")
+        layer.Save()
+        process = run("evaluate", stage)
+        assert process.returncode == 2 and process.stderr.count("\n") == 1 and "not a finite" in process.stderr
+        garbage = stage.replace("stage.usda", "garbage.usda")
+        open(garbage, "w").write("#usda 1.0\n( this is not usda\n")
+        process = run("evaluate", stage, garbage)
+        assert process.returncode == 2 and "cannot open rig layer" in process.stderr.splitlines()[-1]
+        assert "Traceback" not in process.stderr
+
+
+def _walk(spec):
+    for child in spec.nameChildren:
+        yield child
+        yield from _walk(child)

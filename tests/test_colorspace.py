@@ -50,12 +50,23 @@ class TestWeights:
         np.testing.assert_allclose(luminance_weights_from_chromaticities(ACESCG_CHROMATICITIES),
                                    luminance_weights("ACEScg"), atol=2e-4)
 
-    def test_a_negative_weight_is_set_to_zero_and_unknown_names_are_refused(self):
+    def test_a_negative_weight_counts_by_its_magnitude_and_unknown_names_are_refused(self):
         # ACES2065-1: Y = 0.3439664 R + 0.7281661 G − 0.0721325 B (SMPTE ST 2065-1).
-        np.testing.assert_allclose(luminance_weights("ACES2065-1"),
-                                   np.array([0.3439664, 0.7281661, 0.0]) / (0.3439664 + 0.7281661), atol=1e-6)
+        y = np.array([0.3439664, 0.7281661, 0.0721325])
+        np.testing.assert_allclose(luminance_weights("ACES2065-1"), y / y.sum(), atol=1e-6)
         with pytest.raises(BadInputError, match="unknown colour space"):
             luminance_weights("rec709-ish")
+
+    def test_a_pure_blue_dome_under_aces2065_keeps_its_blue(self):
+        from usdlightcut import cut_environment
+
+        rgb = np.zeros((16, 32, 3), np.float32)
+        rgb[..., 2] = 1.0
+        rgb[3:5, 7:9] = 20.0
+        for method in ("irradiance-fit", "debevec2005"):
+            lights = cut_environment(rgb, 8, luminance_weights=luminance_weights("ACES2065-1"), method=method).lights
+            np.testing.assert_allclose(np.sum([l.illuminance for l in lights], axis=0), reference_integral(rgb),
+                                       rtol=1e-9)
 
     def test_order_of_precedence(self):
         assert resolve_color_space("ACEScg", "lin_rec2020", ACESCG_CHROMATICITIES)[2] == "--colorspace"

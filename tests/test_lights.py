@@ -73,10 +73,11 @@ class TestEnergy:
         # A smooth map splits into nearly equal energies.
         assert fractions.max() / fractions.min() < 1.2
 
-    def test_black_regions_make_no_light_and_lose_nothing(self):
+    @pytest.mark.parametrize("method", ["irradiance-fit", "debevec2005"])
+    def test_black_regions_make_no_light_and_lose_nothing(self, method):
         rgb = np.zeros((16, 32, 3), np.float32)
         rgb[2, 3] = rgb[12, 30] = 7.0
-        result = cut_environment(rgb, 64, method="debevec2005")
+        result = cut_environment(rgb, 64, method=method)
         assert len(result.lights) == 2 and len(result.regions) == 64
         np.testing.assert_allclose(total_illuminance(result.lights), reference_integral(rgb), rtol=1e-12)
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 import traceback
@@ -58,6 +59,20 @@ def _effects(text: str) -> tuple[str, ...]:
     if not names or unknown:
         raise argparse.ArgumentTypeError(f"effects are some of {','.join(EFFECTS)}, got {text!r}")
     return names
+
+
+def _json(report: dict) -> str:
+    """Strict JSON: a non-finite number (an empty effect) becomes null."""
+    def clean(value):
+        if isinstance(value, float) and not math.isfinite(value):
+            return None
+        if isinstance(value, dict):
+            return {key: clean(item) for key, item in value.items()}
+        if isinstance(value, (list, tuple)):
+            return [clean(item) for item in value]
+        return value
+
+    return json.dumps(clean(report), indent=2, sort_keys=True, allow_nan=False)
 
 
 def _percent(value: float) -> str:
@@ -362,7 +377,7 @@ def _convert(argv: list[str]) -> int:
             for warning in _warnings(report):
                 print(f"usdlightcut: warning: {warning}", file=sys.stderr)
         if arguments.json:
-            _print(json.dumps(report, indent=2, sort_keys=True))
+            _print(_json(report))
         elif not arguments.quiet:
             _print(_summary(report))
             if arguments.report:
@@ -383,6 +398,10 @@ def _evaluate_parser() -> argparse.ArgumentParser:
     parser.add_argument("--dome", metavar="PATH", help="prim path of the dome")
     parser.add_argument("--effects", type=_effects, default=None, metavar="EFFECTS",
                         help="comma-separated: diffuse,glossy,shadow (default all)")
+    parser.add_argument("--time", type=_float, metavar="T", help="read the dome at time code T, as the rig was made")
+    parser.add_argument("--colorspace", metavar="NAME", help="the texture's colour space, as the rig was made")
+    parser.add_argument("--bad-texels", choices=BAD_TEXEL_POLICIES, default="zero",
+                        help="NaN, inf and negative texels, as the rig was made (default zero)")
     parser.add_argument("--json", action="store_true", help="print a JSON report on stdout")
     return parser
 
@@ -393,8 +412,9 @@ def _evaluate(argv: list[str]) -> int:
     arguments = _evaluate_parser().parse_args(argv)
 
     def work() -> int:
-        report = evaluate_rig(arguments.stage, arguments.rig, dome=arguments.dome, effects=arguments.effects)
-        _print(json.dumps(report, indent=2, sort_keys=True) if arguments.json else _evaluation_summary(report))
+        report = evaluate_rig(arguments.stage, arguments.rig, dome=arguments.dome, effects=arguments.effects,
+                              time=arguments.time, colorspace=arguments.colorspace, bad_texels=arguments.bad_texels)
+        _print(_json(report) if arguments.json else _evaluation_summary(report))
         return EXIT_OK
 
     return _guarded(work)

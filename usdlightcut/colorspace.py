@@ -20,12 +20,13 @@ light's ``inputs:color``; a space known only from EXR chromaticities gets
 no label.
 
 A space whose luminance has a negative weight (ACES2065-1's blue primary
-lies outside the spectral locus, with Y < 0) is balanced with that weight
-set to 0 and the others renormalised (for ACES2065-1: 0.321, 0.679, 0): a
-texel must never carry negative "energy" in the cut or the fit. Only the
-balance (which texels share a region) and the fit's luminance objective
-use the weights; every light still carries the RGB sums of its texels, and
-the fit keeps every channel's energy, so nothing is lost.
+lies outside the spectral locus, with Y < 0) is balanced with that weight's
+magnitude, renormalised (for ACES2065-1: 0.301, 0.636, 0.063): a texel must
+never carry negative "energy" in the cut or the fit, nor zero energy while
+it emits (its light would be dropped). Only the balance (which texels share
+a region) and the fit's objective use the weights; every light still
+carries the RGB sums of its texels, and the fit keeps every channel's
+energy, so nothing is lost.
 """
 
 from __future__ import annotations
@@ -90,8 +91,12 @@ def _colour():
 
 
 def _checked(weights: np.ndarray, name: str) -> np.ndarray:
-    """The Y row as balancing weights: negative weights to 0, the rest summing to 1."""
-    weights = np.maximum(np.asarray(weights, np.float64), 0.0)
+    """
+    The Y row as balancing weights, summing to 1. A negative weight is taken
+    as its magnitude: set to 0, a pure-blue region would weigh nothing and
+    make no light, and its energy would be lost.
+    """
+    weights = np.abs(np.asarray(weights, np.float64))
     if not weights.sum() > 0:
         raise BadInputError(f"colour space {name}: its luminance weights are not positive")
     return weights / weights.sum()
@@ -108,7 +113,7 @@ def luminance_weights(name: str) -> np.ndarray:
     >>> luminance_weights("ACEScg").round(4).tolist()
     [0.2722, 0.6741, 0.0537]
     >>> luminance_weights("ACES2065-1").round(4).tolist()  # Y = 0.344 R + 0.728 G − 0.072 B
-    [0.3208, 0.6792, 0.0]
+    [0.3006, 0.6364, 0.063]
     """
     key = name.lower()
     if key == DEFAULT_COLOR_SPACE:

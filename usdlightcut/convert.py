@@ -259,7 +259,7 @@ def _layout(dome, texture) -> tuple[str, str]:
     return detect_layout(height, width, texture.envmap)
 
 
-def _animation(result: CutResult, source) -> dict | None:
+def _animation(rgb, result: CutResult, source, weights) -> dict | None:
     """
     Where the dome's emission is animated: ``{"inputs": the dome's animated
     inputs, "sums": region → the light's E⊥ per unit of the dome's
@@ -268,13 +268,22 @@ def _animation(result: CutResult, source) -> dict | None:
     E⊥, exposure and temperature as they are), so that its E⊥ scales with
     the dome's at every time, between samples too: USD interpolates each
     input of the lights as it does the dome's. The cut (and fit) is made
-    once, at the time asked for.
+    once, at the time asked for; a channel the dome does not emit at that
+    time takes its region's texture sum, as the median cut would.
     """
     if not source.emission_animation:
         return None
     scale = np.asarray(source.radiance_scale, np.float64)
     safe = np.where(scale > 0, scale, 1.0)
-    sums = {tuple(light.region): np.where(scale > 0, light.illuminance / safe, 0.0) for light in result.lights}
+    unit = lights_from_regions(rgb, [light.region for light in result.lights], scale=np.ones(3),
+                               luminance_weights=weights, angle=0.0)
+    texture_sums = {tuple(light.region): light.illuminance for light in unit}
+    sums = {
+        tuple(light.region): np.where(
+            scale > 0, light.illuminance / safe, texture_sums.get(tuple(light.region), np.zeros(3))
+        )
+        for light in result.lights
+    }
     return {"inputs": source.emission_animation,
             "sums": sums,
             "emission": {"intensity": source.intensity, "exposure": source.exposure, "color": source.color,
@@ -594,7 +603,7 @@ def convert(
             stage, stage_path, source, texture, result, table,
             n=n, method=method, angle=angle, dome_mode=dome_mode, variants=variants,
             bad_texels=bad_texels, digest=digest, color_space=(space, weights, space_source),
-            animation=_animation(result, source),
+            animation=_animation(texture.rgb, result, source, weights),
             output=output, wrapper=wrapper, maxscript=maxscript, radius=radius,
             multiplier=multiplier, json_path=json_path, preview=preview,
             preview_width=preview_width, steps=steps,

@@ -31,9 +31,12 @@ crosses errs by at most its energy times ``sin`` of its angular size, which
 bounds the error (``bound`` of :func:`environment_irradiance`: a worst case,
 far above the error itself). Glossy and shadow blocks are points at their
 energy centroid. Every truth is also computed with a quarter of the blocks
-(``aggregation`` in the report, ``quarterBlocksChange``): the error left at
-full resolution is below that change (a half of it for a first-order error
-such as a shadow edge crossing a block, a quarter for a second-order one).
+(``aggregation`` in the report, ``quarterBlocksChange``): halving the block
+side leaves an error of change/(2ᵖ − 1), p the order, so the error left is
+at most the change itself (a first-order error such as a shadow edge
+crossing a block) and a third of it for a second-order one. Where the
+blocks are already single texels (small maps), the truth is exact up to the
+texel's own extent and the change reads 0.
 
 This module knows nothing of USD.
 """
@@ -245,12 +248,13 @@ def lights_irradiance(lights: list[DistantLight], normals: np.ndarray) -> np.nda
     return cap_irradiance(normals @ directions.T, half_angle) @ illuminance
 
 
-def irradiance_error(reference: np.ndarray, approximation: np.ndarray) -> dict:
+def irradiance_error(reference: np.ndarray, approximation: np.ndarray, weights: np.ndarray = BT709_LUMINANCE) -> dict:
     """
     Errors of ``approximation`` against ``reference`` (``(K, 3)`` RGB):
     ``relRMS`` (RMS error over RMS reference, in luminance), ``maxRel``
     (largest relative luminance error where the reference exceeds 1% of its
-    maximum) and ``relRMSrgb`` (relRMS per channel).
+    maximum) and ``relRMSrgb`` (relRMS per channel); luminance with
+    ``weights`` (the texture's colour space).
 
     Examples
     --------
@@ -258,8 +262,8 @@ def irradiance_error(reference: np.ndarray, approximation: np.ndarray) -> dict:
     >>> round(e["relRMS"], 12), round(e["maxRel"], 12)
     (0.01, 0.01)
     """
-    y_ref = reference @ BT709_LUMINANCE
-    y_app = approximation @ BT709_LUMINANCE
+    y_ref = reference @ weights
+    y_app = approximation @ weights
     rms = float(np.sqrt(np.mean(y_ref**2))) if y_ref.size else 0.0
     rel_rms = float(np.sqrt(np.mean((y_app - y_ref) ** 2)) / rms) if rms > 0 else 0.0
     mask = y_ref > 0.01 * y_ref.max() if y_ref.size else y_ref.astype(bool)
@@ -420,8 +424,10 @@ def dome_samples_for_error(rgb, error, *, scale, rotation, luminance_weights, no
     ``σ²(n) = W·∫ Y max(0, n·ω)² dω − E(n)²``. With S samples the mean
     squared error is σ²/S, so over the normals the relRMS is
     ``√(mean σ² / S) / √(mean E²)``; equal to ``error`` when
-    ``S = mean σ² / (error² · mean E²)``. BRDF sampling and MIS are left
-    out: for a diffuse surface they do not beat luminance sampling.
+    ``S = mean σ² / (error² · mean E²)``. This models the renderer's light
+    sampling alone; cosine-weighted BRDF sampling, combined by MIS, can do
+    better where the dome is bright and smooth (on a constant dome it has no
+    variance at all), so S is an upper estimate of the dome's cost.
 
     Examples
     --------
@@ -550,7 +556,7 @@ class DomeReference:
         report: dict = {"energy": carried / self.energy if self.energy > 0 else math.nan}
         if "diffuse" in self.effects:
             approximation = lights_irradiance(lights, self.normals) + dome_diffuse * self.diffuse
-            report["diffuse"] = irradiance_error(self.diffuse, approximation)
+            report["diffuse"] = irradiance_error(self.diffuse, approximation, self.weights)
             report["renderCost"] = {
                 "lights": len(lights),
                 "domeSamplesForEqualDiffuseError": _samples_for(self._render_cost, report["diffuse"]["relRMS"]),
@@ -558,13 +564,14 @@ class DomeReference:
         if "glossy" in self.effects:
             report["glossy"] = {
                 f"{alpha:g}": irradiance_error(
-                    truth, lights_glossy(specular_lights, *self.configurations, alpha) + dome_specular * truth
+                    truth, lights_glossy(specular_lights, *self.configurations, alpha) + dome_specular * truth,
+                    self.weights,
                 )
                 for alpha, truth in self.glossy.items()
             }
         if "shadow" in self.effects:
             approximation = lights_shadow(lights, self.points, self.up, self.centre) + dome_diffuse * self.shadow
-            report["shadow"] = irradiance_error(self.shadow, approximation)
+            report["shadow"] = irradiance_error(self.shadow, approximation, self.weights)
         report["aggregation"] = self.aggregation
         return report
 

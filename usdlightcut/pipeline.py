@@ -450,7 +450,14 @@ def _rendered_lights(stage, scope, time) -> tuple[list, list]:
             rgb = rgb * math.pi * math.sin(math.radians(min(angle, 180.0)) / 2.0) ** 2
         matrix = UsdGeom.Xformable(prim).ComputeLocalToWorldTransform(time)
         z = np.array(matrix.TransformDir(Gf.Vec3d(0.0, 0.0, 1.0)))
-        base = DistantLight(z / np.linalg.norm(z), rgb, angle, Region(0, 1, 0, 1), 0.0)
+        length = float(np.linalg.norm(z))
+        if not (np.all(np.isfinite(rgb)) and np.all(rgb >= 0) and math.isfinite(angle) and length > 0
+                and math.isfinite(length)):
+            raise BadInputError(
+                f"{prim.GetPath()}: E⊥ {rgb.tolist()}, angle {angle} or its transform is not a finite, "
+                "non-negative light"
+            )
+        base = DistantLight(z / length, rgb, angle, Region(0, 1, 0, 1), 0.0)
         for out, factor in ((diffuse, get(light.GetDiffuseAttr(), 1.0)), (specular, get(light.GetSpecularAttr(), 1.0))):
             if float(factor) > 0:
                 out.append(DistantLight(base.direction, rgb * float(factor), angle, base.region, 0.0))
@@ -509,8 +516,15 @@ def evaluate_rig(
     unknown = sorted(set(effects) - set(EFFECTS))
     if unknown:
         raise BadInputError(f"unknown effect {unknown[0]!r}; choose from {', '.join(EFFECTS)}")
+    require_file(stage_path, "stage")
     rig_path = rig_path or default_output_path(stage_path)
     require_file(rig_path, "rig layer")
+    try:
+        rig_layer = Sdf.Layer.FindOrOpen(rig_path)
+    except Tf.ErrorException:
+        rig_layer = None
+    if rig_layer is None:  # a bad sublayer is only a warning to USD: refuse it here
+        raise BadInputError(f"cannot open rig layer {rig_path!r}")
     stage = open_stage(stage_path)
     source = read_dome(stage, dome, time)
     time = default_time(stage) if source.time is None else Usd.TimeCode(source.time)

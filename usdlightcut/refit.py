@@ -215,7 +215,10 @@ def cap_irradiance(
     -   Lagarde, S., de Rousiers, C. (2014). Moving Frostbite to PBR.
     """
     cosine = np.asarray(cosine, np.float64)
-    sin_sigma = np.broadcast_to(np.sin(np.asarray(half_angle, np.float64)), cosine.shape)
+    # A cap of 90° or more (inputs:angle ≥ 180°) is taken as the hemisphere,
+    # just under it so that the closed form stays finite.
+    half_angle = np.clip(np.asarray(half_angle, np.float64), 0.0, math.pi / 2 - 1e-6)
+    sin_sigma = np.broadcast_to(np.sin(half_angle), cosine.shape)
     value = np.maximum(cosine, 0.0)
     across = np.abs(cosine) < sin_sigma
     derivative = (cosine > 0.0).astype(np.float64) if slope else None

@@ -201,6 +201,8 @@ def block_sums(rgb: np.ndarray, row_weights: np.ndarray, block: int) -> tuple[np
     >>> bool(np.allclose(moment[:, 0], (dw[:, None, None] * texel_directions(16, 32)).reshape(-1, 3)))
     True
     """
+    if rgb.dtype not in (np.float32, np.float64):  # integers would truncate the basis, float16 overflow
+        rgb = rgb.astype(np.float32)
     height, width, channels = rgb.shape
     rows, columns = -(-height // block), -(-width // block)
     pad = columns * block - width
