@@ -48,6 +48,7 @@ import math
 import numpy as np
 
 from usdlightcut.projection.latlong import block_sums, row_solid_angles
+from usdlightcut.projection.sphere import fibonacci_sphere
 from usdlightcut.refit import block_size, cap_irradiance
 from usdlightcut.rig import DistantLight
 from usdlightcut.sampling.summed_area import BT709_LUMINANCE
@@ -102,11 +103,7 @@ def sphere_normals(count: int) -> np.ndarray:
     >>> n.shape, bool(np.allclose(np.linalg.norm(n, axis=1), 1))
     ((100, 3), True)
     """
-    index = np.arange(count) + 0.5
-    cos_theta = 1.0 - 2.0 * index / count
-    sin_theta = np.sqrt(1.0 - cos_theta**2)
-    phi = math.pi * (3.0 - math.sqrt(5.0)) * index
-    return np.stack([sin_theta * np.cos(phi), cos_theta, sin_theta * np.sin(phi)], axis=-1)
+    return fibonacci_sphere(count)
 
 
 def _blocks(rgb: np.ndarray, scale: np.ndarray, block: int) -> tuple[np.ndarray, np.ndarray]:

@@ -531,12 +531,7 @@ def evaluate_rig(
     root = Sdf.Layer.CreateAnonymous(".usda")
     root.subLayerPaths.append(os.path.abspath(rig_path))
     root.subLayerPaths.append(stage.GetRootLayer().identifier)
-    try:
-        composed = Usd.Stage.Open(root)
-    except Tf.ErrorException:
-        composed = None
-    if composed is None:
-        raise BadInputError(f"cannot open rig layer {rig_path!r}")
+    composed = Usd.Stage.Open(root)  # both layers are known to open
     diffuse, specular = _rendered_lights(composed, rig_scope_path(source.path), time)
     if not diffuse and not specular:
         raise BadInputError(f"{rig_path!r} has no DistantLights under {rig_scope_path(source.path)}")

@@ -53,6 +53,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from usdlightcut.projection.latlong import block_sums, row_solid_angles
+from usdlightcut.projection.sphere import fibonacci_sphere
 from usdlightcut.rig import DistantLight
 
 # OpenBLAS's threads make the small dense solves ~10× slower on a busy
@@ -102,11 +103,7 @@ def fit_normals(count: int = FIT_NORMALS) -> np.ndarray:
     >>> n.shape, bool(np.allclose(np.linalg.norm(n, axis=1), 1))
     ((64, 3), True)
     """
-    index = np.arange(count) + 0.5
-    cos_theta = 1.0 - 2.0 * index / count
-    sin_theta = np.sqrt(1.0 - cos_theta**2)
-    phi = math.pi * (3.0 - math.sqrt(5.0)) * index + 1.0
-    spiral = np.stack([sin_theta * np.cos(phi), cos_theta, sin_theta * np.sin(phi)], -1)
+    spiral = fibonacci_sphere(count, phase=1.0)
     # Rotation by 1 radian about (1, 2, 3)/√14: any fixed irrational turn will do.
     axis = np.array([1.0, 2.0, 3.0]) / math.sqrt(14.0)
     k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])

@@ -16,10 +16,12 @@ from usdlightcut.projection.latlong import (
     texel_directions,
     uv_to_direction,
 )
+from usdlightcut.projection.sphere import fibonacci_sphere
 
 __all__ = [
     "block_sums",
     "column_azimuths",
+    "fibonacci_sphere",
     "direction_to_uv",
     "row_polar_centres",
     "row_polar_edges",
