@@ -313,3 +313,37 @@ def _walk(spec):
     for child in spec.nameChildren:
         yield child
         yield from _walk(child)
+
+
+@pytest.mark.skipif(not os.path.exists(REFEREE), reason="the shared referee (../shared/tools/check_rig.py) is not beside this checkout")
+@pytest.mark.parametrize("variant", ["rotated", "z-up", "exposure and temperature"])
+def test_dome_input_variants_pass_the_referee(tmp_path, variant):
+    """Issue #3's bar: energy within 1e-6 and relRMS ≤ 1.5 % at N = 64 (we do far better)."""
+    import shutil
+
+    from pxr import Sdf, Usd, UsdGeom, UsdLux
+    from usdlightcut import convert
+
+    shutil.copy(os.path.join(SAMPLES, "sunset", "sunset.exr"), tmp_path)
+    stage = Usd.Stage.CreateNew(str(tmp_path / "stage.usda"))
+    UsdGeom.SetStageUpAxis(stage, "Z" if variant == "z-up" else "Y")
+    UsdGeom.Xform.Define(stage, "/World")
+    parent = UsdGeom.Xform.Define(stage, "/World/Env")
+    dome = UsdLux.DomeLight.Define(stage, "/World/Env/Sky")
+    dome.CreateTextureFileAttr(Sdf.AssetPath("./sunset.exr"))
+    dome.CreateTextureFormatAttr("latlong")
+    if variant == "rotated":
+        parent.AddRotateXOp().Set(-20.0)
+        dome.AddRotateYOp().Set(57.0)
+    elif variant == "z-up":
+        dome.AddRotateXOp().Set(90.0)
+    else:
+        dome.CreateExposureAttr(1.5)
+        dome.CreateEnableColorTemperatureAttr(True)
+        dome.CreateColorTemperatureAttr(4300.0)
+    stage.Save()
+    rig = convert(str(tmp_path / "stage.usda")).output_path
+    process = subprocess.run([sys.executable, REFEREE, str(tmp_path / "stage.usda"), rig, "--json"],
+                             capture_output=True, text=True)
+    referee = json.loads(process.stdout.splitlines()[0])
+    assert abs(referee["energy"] - 1.0) < 1e-6 and referee["relRMS"] <= 0.015

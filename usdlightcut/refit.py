@@ -84,6 +84,9 @@ TARGET_CELLS = 1 << 13
 #: equations: the cost grows as K·N²).
 MOVE_LIMIT = 256
 
+#: Fewer texels per light than this: no fit (see :func:`refit_environment`).
+MIN_TEXELS_PER_LIGHT = 64
+
 #: Levenberg–Marquardt limits: 20 steps give all but ~5 % of the gain of 60
 #: on the shared HDRIs at N = 64, in a third of the time.
 _ITERATIONS = 20
@@ -429,8 +432,16 @@ def refit_environment(
     sized for the light count: up to :data:`MOVE_LIMIT` lights the
     directions move too; above it only the weights are fitted (the cost of
     moving grows as N², and many lights leave little to gain from it).
+    A map with fewer than :data:`MIN_TEXELS_PER_LIGHT` texels per light
+    keeps the median cut's lights: its regions are a handful of texels each,
+    already close to the point sources they stand for, and the target could
+    not be finer than the rig (real maps, 256×128 and up, are fitted up to
+    512 lights).
     """
     count = len(lights)
+    height, width = rgb.shape[:2]
+    if height * width < MIN_TEXELS_PER_LIGHT * count:
+        return list(lights)
     move = count <= MOVE_LIMIT
     # Measured on the samples: beyond 64 lights the fit needs more normals
     # than unknowns by a wider margin (2048 for up to 256 lights, else it
