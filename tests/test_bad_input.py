@@ -207,3 +207,21 @@ class TestValidEdgeInputs:
         assert process.returncode == 0, process.stderr
         text = open(folder / "scène.lightcut.usda", encoding="utf-8").read()
         assert "ciel d'été ☀.exr" in text and text.count("def DistantLight") == 4
+
+
+def test_an_exr_header_with_a_name_that_is_not_utf8_is_bad_input(tmp_path):
+    """Found by the slow fuzzer: one byte 0x80 inserted into a channel name."""
+    import numpy as np
+    from conftest import write_rgb_exr
+    from usdlightcut import BadInputError
+    from usdlightcut.texture import load_texture
+
+    write_rgb_exr(tmp_path / "good.exr", np.ones((4, 8, 3), np.float32))
+    data = bytearray((tmp_path / "good.exr").read_bytes())
+    at = data.index(b"chlist\x00") + len("chlist\x00") + 4  # the first channel name
+    data[at:at] = b"\x80"
+    (tmp_path / "bad.exr").write_bytes(bytes(data))
+    for source in (str(tmp_path / "bad.exr"), bytes(data)):
+        with pytest.raises(BadInputError) as error:
+            load_texture(source, name="bad.exr")
+        assert "\n" not in str(error.value)

@@ -315,7 +315,10 @@ def _decode(source: str | bytes, name: str):
 
     if isinstance(source, str):
         with _open_exr(source, name, header_only=True) as exr:
-            parts = [(_flat_names(part), dict(part.header)) for part in exr.parts]
+            try:
+                parts = [(_flat_names(part), dict(part.header)) for part in exr.parts]
+            except UnicodeDecodeError:  # a damaged header: a name or string that is not UTF-8
+                raise BadInputError(f"cannot decode EXR texture {name!r}: its header is damaged") from None
         if not parts or not any(names for names, _ in parts):
             return None
         for index, (names, header) in enumerate(parts):
