@@ -103,10 +103,12 @@ class TestColourAndIntensity:
 
 
 class TestAngle:
-    def test_single_texel_gets_the_texels_own_cone(self):
+    # The fit keeps every light's angle: both methods must give the rule's.
+    @pytest.mark.parametrize("method", ["irradiance-fit", "debevec2005"])
+    def test_single_texel_gets_the_texels_own_cone(self, method):
         rgb = np.zeros((256, 512, 3), np.float32)
         rgb[100, 4] = 1.0
-        (light,) = cut_environment(rgb, 1, method="debevec2005").lights
+        (light,) = cut_environment(rgb, 1, method=method).lights
         omega = reference_solid_angles(256, 512)[100]
         # Mean (1 − cos γ) of the texel as a cone of equal solid angle: Δω/(4π).
         expected = 2 * math.degrees(cone_half_angle(omega / (4 * math.pi)))
@@ -122,8 +124,9 @@ class TestAngle:
         np.testing.assert_allclose(light.direction, [0, 1, 0], atol=1e-12)
         assert light.angle == pytest.approx(2 * rows * 180 / height, rel=2e-3)
 
-    def test_wide_regions_are_limited(self):
-        (light,) = cut_environment(np.ones((16, 32, 3), np.float32), 1, method="debevec2005").lights
+    @pytest.mark.parametrize("method", ["irradiance-fit", "debevec2005"])
+    def test_wide_regions_are_limited(self, method):
+        (light,) = cut_environment(np.ones((16, 32, 3), np.float32), 1, method=method).lights
         assert light.angle == pytest.approx(MAX_SPREAD_ANGLE)
         # The limit: a normalised cone of that angle emits at most 0.1 % more than E⊥.
         theta = math.radians(MAX_SPREAD_ANGLE / 2)
@@ -181,7 +184,8 @@ class TestIrradiance:
         near = [l for l in lights if l.direction @ sun > math.cos(math.radians(6.0))]
         carried = sum(l.illuminance[0] for l in near)
         # The fit may move a little sky light onto the sun's lights where that
-        # matches the irradiance better; the median cut's regions cannot.
+        # matches the irradiance better; the median cut's regions cannot. (The
+        # 0.2 % allowance is an engineering bound, not physics: measured +0.05 %.)
         assert 0.98 * sun_energy < carried < sun_energy * (1.0 if method == "debevec2005" else 1.002)
         weighted = sum(l.illuminance[0] * l.direction for l in near)
         assert math.degrees(math.acos(min(1, weighted @ sun / np.linalg.norm(weighted)))) < 0.1  # 1/7 texel
