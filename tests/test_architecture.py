@@ -52,7 +52,7 @@ def usd_modules():
 def test_the_usd_side_is_what_we_think():
     found = {os.path.relpath(p, PACKAGE) for p in usd_modules()}
     assert found == {
-        "stage.py", "schema.py", os.path.join("writers", "usd_layer.py"), os.path.join("writers", "files.py")
+        "stage.py", "scene.py", "schema.py", os.path.join("writers", "usd_layer.py"), os.path.join("writers", "files.py")
     }
 
 

@@ -210,6 +210,10 @@ def _summary(report: dict) -> str:
         f"energy captured {report['energyCaptured']:.9f}",
         f"time: {steps}; total {sum(timings.values()) * 1000:.0f} ms",
     ]
+    if report.get("scene"):
+        scene = report["scene"]
+        lines.append(f"the scene uses: {', '.join(scene['effects'])} ({scene['surfaces']} lit surfaces"
+                     + (f", seen by {', '.join(scene['cameras'])})" if scene["cameras"] else ", no camera)"))
     if report["wrapper"]:
         lines.append(f"wrapper stage {report['wrapper']}")
     if report["otherOutputs"]:

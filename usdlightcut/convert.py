@@ -191,6 +191,7 @@ class Conversion:
     timings: dict[str, float]
     warnings: list[str] = field(default_factory=list)
     extra_outputs: list[str] = field(default_factory=list)
+    scene: object | None = None  #: :class:`usdlightcut.scene.SceneEffects` of the stage
 
     @property
     def lights(self) -> list[DistantLight]:
@@ -218,6 +219,11 @@ class Conversion:
             "otherOutputs": list(self.extra_outputs),
             "timings": {key: round(value, 6) for key, value in self.timings.items()},
             "warnings": list(self.warnings),
+            "scene": None if self.scene is None else {
+                "effects": self.scene.effects(),
+                "surfaces": len(self.scene.surfaces),
+                "cameras": list(self.scene.cameras),
+            },
         }
 
 
@@ -546,6 +552,9 @@ def convert(
         raise BadInputError(
             f"the stage already has {scope} (an earlier rig composed in?); convert the stage without it"
         )
+    from usdlightcut.scene import analyse_scene
+
+    scene = analyse_scene(stage, source.path)
     timings["stage"] = perf_counter() - start
     if dome_mode == "add":
         warnings.append(f"{source.path} keeps lighting (--dome-mode add): its light is counted twice")
@@ -629,6 +638,7 @@ def convert(
         wrapper_path=wrapper,
         timings=timings,
         warnings=warnings,
+        scene=scene,
         extra_outputs=[path for path, kind in outputs if path not in (output, wrapper)],
     )
 
