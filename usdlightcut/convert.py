@@ -552,9 +552,15 @@ def convert(
         raise BadInputError(
             f"the stage already has {scope} (an earlier rig composed in?); convert the stage without it"
         )
+    from pxr import Tf
+
     from usdlightcut.scene import analyse_scene
 
-    scene = analyse_scene(stage, source.path)
+    try:  # a report: an odd material must not cost the conversion
+        scene = analyse_scene(stage, source.path)
+    except (Tf.ErrorException, ValueError, TypeError) as error:
+        scene = None
+        warnings.append(f"scene analysis skipped: {' '.join(str(error).split())}")
     timings["stage"] = perf_counter() - start
     if dome_mode == "add":
         warnings.append(f"{source.path} keeps lighting (--dome-mode add): its light is counted twice")
