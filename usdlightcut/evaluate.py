@@ -49,7 +49,7 @@ import numpy as np
 
 from usdlightcut.projection.latlong import block_sums, row_solid_angles
 from usdlightcut.projection.sphere import fibonacci_sphere
-from usdlightcut.refit import block_size, cap_irradiance
+from usdlightcut.refit import block_size, cap_irradiance, moment_irradiance
 from usdlightcut.rig import DistantLight
 from usdlightcut.sampling.summed_area import BT709_LUMINANCE
 
@@ -167,13 +167,7 @@ def environment_irradiance(
     block = max(1, int(block))
     _, moment = _blocks(rgb, scale, block)
     normals_local = np.asarray(normals, np.float64) @ rotation  # n·(R m) = (Rᵀn)·m
-    # Channel-major moments: one product per chunk of normals.
-    by_channel = np.ascontiguousarray(moment.transpose(2, 1, 0).reshape(3, -1))
-    result = np.zeros((len(normals_local), 3))
-    for start in range(0, len(normals_local), 32):  # 32 normals at a time stay in cache
-        projected = normals_local[start : start + 32] @ by_channel
-        np.maximum(projected, 0.0, out=projected)
-        result[start : start + 32] = projected.reshape(len(projected), 3, -1).sum(axis=2)
+    result = moment_irradiance(normals_local, moment)
     block_angle = block * math.pi / rgb.shape[0]
     bound = math.sin(min(block_angle * math.sqrt(2.0), math.pi / 2)) if block > 1 else 0.0
     return result, bound

@@ -66,6 +66,7 @@ __all__ = [
     "cap_irradiance",
     "refit_lights",
     "refit_environment",
+    "moment_irradiance",
     "fit_normals",
     "MOVE_LIMIT",
     "FIT_NORMALS",
@@ -159,20 +160,40 @@ def irradiance_target(
     _, moments = block_sums(rgb, row_solid_angles(height, width), block_size(height, width, cells))
     moments *= scale[None, :, None]
     moments = moments[np.any(moments != 0.0, axis=(1, 2))]
-    # float32 products summed in float64: the target's own error (blocks) is
-    # 1e-4, far above float32's 1e-7, and the products are the cost.
-    # Scaled to at most 1 first: a dome of exposure 200 must not overflow float32.
-    peak = float(np.abs(moments).max()) if moments.size else 0.0
-    peak = peak if peak > 0 else 1.0
-    by_channel = np.ascontiguousarray((moments / peak).transpose(2, 1, 0).reshape(3, -1)).astype(np.float32)
-    normals32 = normals.astype(np.float32)
+    # float32 products: the target's own error (blocks) is 1e-4, far above
+    # float32's 1e-7, and the products are the cost.
+    irradiance = moment_irradiance(normals, moments, single=True)
+    return IrradianceTarget(normals, irradiance, np.asarray(luminance_weights, np.float64))
+
+
+def moment_irradiance(normals: np.ndarray, moments: np.ndarray, *, single: bool = False) -> np.ndarray:
+    """
+    ``E(n) = Σ_b max(0, n·M_b)`` per channel for blocks of vector
+    irradiance ``moments`` ``(B, 3 channels, 3)``, shape ``(K, 3)``.
+
+    ``single``: float32 products (scaled to at most 1 first, so that a dome
+    of exposure 200 cannot overflow), summed in float64.
+
+    Examples
+    --------
+    >>> m = np.zeros((2, 3, 3)); m[0, :, 1] = 2.0; m[1, :, 1] = -1.0  # +Y and −Y
+    >>> moment_irradiance(np.array([[0.0, 1.0, 0.0], [0.0, -1.0, 0.0]]), m)[:, 0].tolist()
+    [2.0, 1.0]
+    """
+    peak = 1.0
+    if single:
+        peak = float(np.abs(moments).max()) if moments.size else 0.0
+        peak = peak if peak > 0 else 1.0
+    dtype = np.float32 if single else np.float64
+    # Channel-major moments: one product per chunk of normals.
+    by_channel = np.ascontiguousarray((moments / peak).transpose(2, 1, 0).reshape(3, -1)).astype(dtype)
+    normals = np.asarray(normals, np.float64).astype(dtype)
     irradiance = np.empty((len(normals), 3))
     for start in range(0, len(normals), 64):  # 64 normals at a time stay in cache
-        projected = normals32[start : start + 64] @ by_channel
+        projected = normals[start : start + 64] @ by_channel
         np.maximum(projected, 0.0, out=projected)
         irradiance[start : start + 64] = projected.reshape(len(projected), 3, -1).sum(axis=2, dtype=np.float64)
-    irradiance *= peak
-    return IrradianceTarget(normals, irradiance, np.asarray(luminance_weights, np.float64))
+    return irradiance * peak
 
 
 def _across_horizon(c: np.ndarray, s2: np.ndarray) -> np.ndarray:
