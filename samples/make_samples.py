@@ -14,6 +14,15 @@ computed here, deterministically:
     turned by ``orientToStageUpAxis``.
 -   ``softbox_studio``: three rectangular softboxes of different colours on
     a dark studio, the dome under a rotated parent transform.
+
+Three scenes (#5) reuse those maps and differ in what the dome's light does:
+
+-   ``turntable``: a matte clay bust on a turntable, a camera (studio HDRI):
+    diffuse and shadows only.
+-   ``product_shot``: a glossy bottle (MaterialX standard_surface, roughness
+    0.3) with a chrome cap and a matte sweep (softbox map): hybrid mode.
+-   ``interior``: a room lit through a window, a table and a stool, a rough
+    varnished floor (roughness 0.75), a camera inside (courtyard HDRI).
 """
 
 from __future__ import annotations
@@ -146,6 +155,158 @@ def _softbox(stage, env, dome):
     dome.CreateIntensityAttr(1.5)
 
 
+def _preview_material(stage, path, *, colour, roughness, metallic=0.0):
+    from pxr import UsdShade
+
+    material = UsdShade.Material.Define(stage, path)
+    shader = UsdShade.Shader.Define(stage, path + "/Surface")
+    shader.CreateIdAttr("UsdPreviewSurface")
+    shader.CreateInput("diffuseColor", Sdf.ValueTypeNames.Color3f).Set(Gf.Vec3f(*colour))
+    shader.CreateInput("roughness", Sdf.ValueTypeNames.Float).Set(roughness)
+    shader.CreateInput("metallic", Sdf.ValueTypeNames.Float).Set(metallic)
+    material.CreateSurfaceOutput().ConnectToSource(shader.ConnectableAPI(), "surface")
+    return material
+
+
+def _standard_surface(stage, path, *, colour, roughness):
+    from pxr import UsdShade
+
+    material = UsdShade.Material.Define(stage, path)
+    shader = UsdShade.Shader.Define(stage, path + "/Surface")
+    shader.CreateIdAttr("ND_standard_surface_surfaceshader")
+    shader.CreateInput("base_color", Sdf.ValueTypeNames.Color3f).Set(Gf.Vec3f(*colour))
+    shader.CreateInput("specular_roughness", Sdf.ValueTypeNames.Float).Set(roughness)
+    material.CreateSurfaceOutput("mtlx").ConnectToSource(shader.ConnectableAPI(), "surface")
+    return material
+
+
+def _bind(prim, material):
+    from pxr import UsdShade
+
+    UsdShade.MaterialBindingAPI.Apply(prim.GetPrim()).Bind(material)
+
+
+def _box(stage, path, low, high):
+    """An axis-aligned box from corner ``low`` to ``high``: a unit Cube scaled and moved."""
+    cube = UsdGeom.Cube.Define(stage, path)
+    cube.CreateSizeAttr(1.0)
+    centre = [(a + b) / 2 for a, b in zip(low, high)]
+    cube.AddTranslateOp().Set(Gf.Vec3d(*centre))
+    cube.AddScaleOp().Set(Gf.Vec3f(*[b - a for a, b in zip(low, high)]))
+    return cube
+
+
+def _camera(stage, position, target):
+    camera = UsdGeom.Camera.Define(stage, "/World/Camera")
+    camera.CreateFocalLengthAttr(35.0)
+    look = Gf.Matrix4d().SetLookAt(Gf.Vec3d(*position), Gf.Vec3d(*target), Gf.Vec3d(0, 1, 0)).GetInverse()
+    camera.AddTransformOp().Set(look)
+    return camera
+
+
+def _scene_stage(name: str, texture: str, build) -> str:
+    """A Y-up stage with a plain dome of ``texture`` and the scene ``build`` makes."""
+    path = os.path.join(HERE, name, "stage.usda")
+    layer = Sdf.Layer.CreateNew(path) if not os.path.exists(path) else Sdf.Layer.FindOrOpen(path)
+    layer.Clear()
+    stage = Usd.Stage.Open(layer)
+    UsdGeom.SetStageUpAxis(stage, UsdGeom.Tokens.y)
+    UsdGeom.SetStageMetersPerUnit(stage, 1.0)
+    world = UsdGeom.Xform.Define(stage, "/World")
+    stage.SetDefaultPrim(world.GetPrim())
+    build(stage)
+    UsdGeom.Xform.Define(stage, "/World/Env")
+    dome = UsdLux.DomeLight.Define(stage, "/World/Env/Sky")
+    dome.CreateTextureFileAttr(Sdf.AssetPath(texture))
+    dome.CreateTextureFormatAttr("latlong")
+    layer.Save()
+    return path
+
+
+def _turntable(stage):
+    clay = _preview_material(stage, "/World/Looks/Clay", colour=(0.55, 0.5, 0.45), roughness=0.95)
+    grey = _preview_material(stage, "/World/Looks/Turntable", colour=(0.18, 0.18, 0.18), roughness=1.0)
+    base = UsdGeom.Cylinder.Define(stage, "/World/Geo/Turntable")
+    base.CreateRadiusAttr(1.2)
+    base.CreateHeightAttr(0.1)
+    base.CreateAxisAttr("Y")
+    base.AddTranslateOp().Set(Gf.Vec3d(0, 0.05, 0))
+    neck = UsdGeom.Cylinder.Define(stage, "/World/Geo/Bust/Neck")
+    neck.CreateRadiusAttr(0.25)
+    neck.CreateHeightAttr(0.6)
+    neck.CreateAxisAttr("Y")
+    neck.AddTranslateOp().Set(Gf.Vec3d(0, 0.4, 0))
+    head = UsdGeom.Sphere.Define(stage, "/World/Geo/Bust/Head")
+    head.CreateRadiusAttr(0.5)
+    head.AddTranslateOp().Set(Gf.Vec3d(0, 1.1, 0))
+    # Bound on the bust's parent: its children inherit the clay.
+    _bind(UsdGeom.Xform.Define(stage, "/World/Geo/Bust"), clay)
+    _bind(base, grey)
+    _camera(stage, (0.0, 1.2, 5.0), (0.0, 0.8, 0.0))
+
+
+def _product_shot(stage):
+    sweep = _preview_material(stage, "/World/Looks/Sweep", colour=(0.8, 0.8, 0.8), roughness=1.0)
+    ceramic = _standard_surface(stage, "/World/Looks/Ceramic", colour=(0.1, 0.3, 0.6), roughness=0.3)
+    chrome = _preview_material(stage, "/World/Looks/Chrome", colour=(0.9, 0.9, 0.9), roughness=0.05, metallic=1.0)
+    floor = UsdGeom.Mesh.Define(stage, "/World/Geo/Sweep")
+    s = 4.0
+    floor.CreatePointsAttr([Gf.Vec3f(-s, 0, s), Gf.Vec3f(s, 0, s), Gf.Vec3f(s, 0, -s), Gf.Vec3f(-s, 0, -s)])
+    floor.CreateFaceVertexCountsAttr([4])
+    floor.CreateFaceVertexIndicesAttr([0, 1, 2, 3])
+    floor.CreateExtentAttr([Gf.Vec3f(-s, 0, -s), Gf.Vec3f(s, 0, s)])
+    bottle = UsdGeom.Cylinder.Define(stage, "/World/Geo/Bottle/Body")
+    bottle.CreateRadiusAttr(0.35)
+    bottle.CreateHeightAttr(1.2)
+    bottle.CreateAxisAttr("Y")
+    bottle.AddTranslateOp().Set(Gf.Vec3d(0, 0.6, 0))
+    cap = UsdGeom.Cylinder.Define(stage, "/World/Geo/Bottle/Cap")
+    cap.CreateRadiusAttr(0.15)
+    cap.CreateHeightAttr(0.25)
+    cap.CreateAxisAttr("Y")
+    cap.AddTranslateOp().Set(Gf.Vec3d(0, 1.325, 0))
+    _bind(floor, sweep)
+    _bind(bottle, ceramic)
+    _bind(cap, chrome)
+    _camera(stage, (0.0, 1.0, 4.0), (0.0, 0.7, 0.0))
+
+
+def _interior(stage):
+    plaster = _preview_material(stage, "/World/Looks/Plaster", colour=(0.75, 0.72, 0.68), roughness=1.0)
+    wood = _preview_material(stage, "/World/Looks/Varnish", colour=(0.35, 0.22, 0.12), roughness=0.75)
+    room = "/World/Room"
+    # A 6 x 3 x 6 room, walls 0.2 thick; the window, 2 wide and 1.2 high, in the wall at x = +3.
+    parts = {
+        "Floor": ((-3.2, -0.2, -3.2), (3.2, 0.0, 3.2)),
+        "Ceiling": ((-3.2, 3.0, -3.2), (3.2, 3.2, 3.2)),
+        "WallBack": ((-3.2, 0.0, -3.2), (3.2, 3.0, -3.0)),
+        "WallLeft": ((-3.2, 0.0, -3.0), (-3.0, 3.0, 3.0)),
+        "WallFront": ((-3.2, 0.0, 3.0), (3.2, 3.0, 3.2)),
+        "WallRightBelow": ((3.0, 0.0, -3.0), (3.2, 0.9, 3.0)),
+        "WallRightAbove": ((3.0, 2.1, -3.0), (3.2, 3.0, 3.0)),
+        "WallRightNear": ((3.0, 0.9, 1.0), (3.2, 2.1, 3.0)),
+        "WallRightFar": ((3.0, 0.9, -3.0), (3.2, 2.1, -1.0)),
+        "TableTop": ((0.2, 0.72, -0.8), (1.8, 0.8, 0.8)),
+        "TableLeg0": ((0.25, 0.0, -0.75), (0.35, 0.72, -0.65)),
+        "TableLeg1": ((1.65, 0.0, -0.75), (1.75, 0.72, -0.65)),
+        "TableLeg2": ((0.25, 0.0, 0.65), (0.35, 0.72, 0.75)),
+        "TableLeg3": ((1.65, 0.0, 0.65), (1.75, 0.72, 0.75)),
+        "Stool": ((-0.6, 0.0, -0.2), (-0.2, 0.45, 0.2)),
+    }
+    for name, (low, high) in parts.items():
+        box = _box(stage, f"{room}/{name}", low, high)
+        _bind(box, wood if name == "Floor" else plaster)
+    _camera(stage, (-2.5, 1.6, 2.5), (1.0, 0.9, -0.5))
+
+
+SCENES = {
+    # name: (texture, relative to the scene's folder; builder)
+    "turntable": ("../studio/studio.exr", _turntable),
+    "product_shot": ("../softbox_studio/softbox_studio.exr", _product_shot),
+    "interior": ("../courtyard/courtyard.exr", _interior),
+}
+
+
 SAMPLES = {
     # name: (texture file, kwargs)
     "courtyard": ("courtyard.exr", {"setup": _courtyard}),
@@ -181,6 +342,17 @@ def main(argv=None) -> int:
             picture = os.path.join(folder, "preview.png") if name == "courtyard" else None  # the README's figure
             result = convert(stage_path, force=True, maxscript=base + ".ms", json_path=base + ".json", preview=picture)
             print(f"wrote {os.path.relpath(result.output_path)} (+ .ms, .json; {len(result.lights)} lights)")
+    for name, (texture, build) in SCENES.items():
+        os.makedirs(os.path.join(HERE, name), exist_ok=True)
+        stage_path = _scene_stage(name, texture, build)
+        print(f"wrote {os.path.relpath(stage_path)}")
+        if args.golden:
+            from usdlightcut import convert
+
+            base = os.path.join(HERE, name, "stage.lightcut")
+            result = convert(stage_path, force=True, maxscript=base + ".ms", json_path=base + ".json")
+            print(f"wrote {os.path.relpath(result.output_path)} (+ .ms, .json; {len(result.lights)} lights, "
+                  f"{result.plan.dome_mode})")
     return 0
 
 

@@ -12,7 +12,7 @@ from pxr import Gf, Sdf, Usd, UsdGeom, UsdLux
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SAMPLES = os.path.join(REPO, "samples")
-SAMPLE_NAMES = ["courtyard", "studio", "sunset", "sun_sky", "softbox_studio"]
+SAMPLE_NAMES = ["courtyard", "studio", "sunset", "sun_sky", "softbox_studio", "turntable", "product_shot", "interior"]
 
 
 # --- Reference formulas, written from the conventions (not from the package) ---

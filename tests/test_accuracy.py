@@ -65,7 +65,8 @@ class TestEvaluatorClosedForms:
         rgb, lights = point_sources()
         report = DomeReference(rgb, **UNIT).evaluate(lights)
         assert report["energy"] == pytest.approx(1.0, abs=1e-12)
-        assert report["diffuse"]["relRMS"] < 1e-12 and max(report["diffuse"]["relRMSrgb"]) < 1e-12
+        # float32 products in the diffuse truth: rounding, not error
+        assert report["diffuse"]["relRMS"] < 1e-6 and max(report["diffuse"]["relRMSrgb"]) < 1e-6
         for error in report["glossy"].values():
             assert error["relRMS"] < 1e-12
         assert report["shadow"]["relRMS"] < 1e-12
@@ -211,8 +212,9 @@ def run(*arguments):
 
 
 class TestCommandLine:
-    def test_evaluate_prints_every_effect(self, tmp_path):
-        stage = os.path.join(SAMPLES, "sun_sky", "stage.usda")
+    def test_evaluate_prints_every_effect(self, sample_copy_of):
+        stage = sample_copy_of("sun_sky")
+        assert run(stage, "-n", 64, "-q", "--force").returncode == 0
         process = run("evaluate", stage, "--json")
         assert process.returncode == 0, process.stderr
         report = json.loads(process.stdout)
@@ -233,7 +235,7 @@ class TestCommandLine:
         reports = {}
         for mode, effects in (("replace", "diffuse"), ("hybrid", "diffuse,glossy"), ("add", "diffuse")):
             out = stage.replace("stage.usda", f"{mode}.usda")
-            process = run(stage, "--dome-mode", mode, "-o", out, "--report", effects, "--json")
+            process = run(stage, "-n", 64, "--dome-mode", mode, "-o", out, "--report", effects, "--json")
             assert process.returncode == 0, process.stderr
             reports[mode] = json.loads(process.stdout)["evaluation"]
         assert reports["replace"]["diffuse"]["relRMS"] < 0.002 and "glossy" not in reports["replace"]
@@ -243,7 +245,10 @@ class TestCommandLine:
         # Add: the dome's light counted twice.
         assert reports["add"]["diffuse"]["relRMS"] == pytest.approx(1.0, abs=0.01)
         text = run(stage, "-o", stage.replace("stage.usda", "t.usda"), "--report", "shadow")
-        assert text.returncode == 0 and "shadow (sphere)" in text.stdout and "glossy" not in text.stdout
+        assert text.returncode == 0 and "shadow (sphere)" in text.stdout and "glossy GGX" not in text.stdout
+        # A bare --report measures the effects the scene uses: a sphere on a ground, no materials.
+        scene = json.loads(run(stage, "-n", 8, "-o", stage.replace("stage.usda", "s.usda"), "--report", "--json").stdout)
+        assert {"diffuse", "shadow"} <= set(scene["evaluation"]) and "glossy" not in scene["evaluation"]
 
 
 @pytest.mark.skipif(not os.path.exists(REFEREE), reason="the shared referee (../shared/tools/check_rig.py) is not beside this checkout")

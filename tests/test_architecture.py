@@ -10,7 +10,7 @@ import pytest
 from conftest import REPO
 
 PACKAGE = os.path.join(REPO, "usdlightcut")
-ALGORITHM = ["projection", "sampling", "lights.py", "refit.py", "methods.py", "rig.py", "evaluate.py"]
+ALGORITHM = ["projection", "sampling", "lights.py", "refit.py", "methods.py", "rig.py", "evaluate.py", "budget.py"]
 #: The pipeline and the command line tie both sides together.
 ORCHESTRATION = {"convert.py", "cli.py", "pipeline.py", "diff.py", "pyblish_plugins.py", "__init__.py", "__main__.py"}
 

@@ -3,6 +3,7 @@
 import hashlib
 import json
 import os
+import re
 import subprocess
 import sys
 
@@ -47,7 +48,9 @@ class TestSuccess:
         process = run(sky_stage)
         assert process.returncode == 0, process.stderr
         assert os.path.exists(tmp_path / "stage.lightcut.usda")
-        assert "64 DistantLights" in process.stdout and "energy captured 1.000000000" in process.stdout
+        # The default N is automatic: the smallest that meets the default tolerance.
+        n = int(re.search(r"N=(\d+) meets the tolerance 2%", process.stdout).group(1))
+        assert f"{n} DistantLights" in process.stdout and "energy captured 1.000000000" in process.stdout
         assert "time:" in process.stdout and process.stderr == ""
 
     def test_options(self, sky_stage, tmp_path):

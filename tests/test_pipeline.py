@@ -24,9 +24,11 @@ def run(*args):
 
 @pytest.fixture
 def courtyard(tmp_path):
-    """A copy of the courtyard sample, with its golden rig."""
+    """A copy of the courtyard sample, with a rig of N = 64 (the golden one's N is automatic)."""
     folder = tmp_path / "courtyard"
     shutil.copytree(os.path.join(SAMPLES, "courtyard"), folder)
+    convert(str(folder / "stage.usda"), n=64, force=True, maxscript=str(folder / "stage.lightcut.ms"),
+            json_path=str(folder / "stage.lightcut.json"))
     return str(folder / "stage.usda")
 
 

@@ -19,10 +19,10 @@ REAL_HDRIS = {"courtyard", "studio", "sunset"}
 
 @pytest.fixture(params=SAMPLE_NAMES)
 def sample_copy(request, tmp_path):
-    """A copy of one sample folder, so that converting it writes nothing in the repo."""
+    """A copy of the samples (scenes share their textures), so that converting one writes nothing in the repo."""
     name = request.param
-    target = tmp_path / name
-    shutil.copytree(os.path.join(SAMPLES, name), target)
+    shutil.copytree(SAMPLES, tmp_path / "samples")
+    target = tmp_path / "samples" / name
     for extension in GOLDEN_EXTENSIONS:
         os.remove(target / f"stage.lightcut{extension}")
     return name, str(target / "stage.usda")
@@ -68,7 +68,8 @@ def test_outside_referee_on_golden_rigs(name):
     )
     assert process.returncode == 0, process.stderr
     report = json.loads(process.stdout.splitlines()[0])
-    assert report["lights"] == 64 and report["domes_left_lighting"] == 0
+    rig = read_rig(os.path.join(folder, "stage.lightcut.usda"))
+    assert report["lights"] == len(rig) > 1 and report["domes_left_lighting"] == 0
     assert abs(report["energy"] - 1.0) < 1e-6
     if name in REAL_HDRIS:
         assert report["relRMS"] <= 0.02

@@ -15,6 +15,7 @@ import os
 import sys
 import traceback
 
+from usdlightcut.budget import DEFAULT_TOLERANCE
 from usdlightcut.convert import DEFAULT_N, convert
 from usdlightcut.errors import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_OK, BadInputError
 from usdlightcut.progress import Progress
@@ -41,6 +42,19 @@ def _positive_int(text: str) -> int:
     return value
 
 
+def _light_count(text: str) -> int | str:
+    return "auto" if text.strip().lower() == "auto" else _positive_int(text)
+
+
+def _tolerance(text: str) -> float:
+    from usdlightcut.budget import parse_tolerance
+
+    try:
+        return parse_tolerance(text)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
+
+
 def _counts(text: str) -> list[int]:
     try:
         values = [int(part) for part in text.split(",") if part.strip()]
@@ -54,6 +68,8 @@ def _counts(text: str) -> list[int]:
 def _effects(text: str) -> tuple[str, ...]:
     from usdlightcut.evaluate import EFFECTS
 
+    if text == "scene":  # a bare --report: the effects the scene uses
+        return text
     names = tuple(part.strip() for part in text.split(",") if part.strip())
     unknown = [name for name in names if name not in EFFECTS]
     if not names or unknown:
@@ -145,17 +161,24 @@ def build_parser() -> argparse.ArgumentParser:
         "(is the rig up to date?) and `usdlightcut diff OLD NEW` (same lighting?).",
     )
     parser.add_argument("stage", help="USD stage with a DomeLight (usda, usdc, usdz)")
-    parser.add_argument("-n", type=_positive_int, default=DEFAULT_N, metavar="N",
-                        help=f"number of lights (default {DEFAULT_N})")
+    parser.add_argument("-n", type=_light_count, default="auto", metavar="N",
+                        help="number of lights, or auto (default): the smallest N whose rig meets --tolerance "
+                        f"on the effects the scene uses (N={DEFAULT_N} is a common fixed choice)")
+    parser.add_argument("--tolerance", type=_tolerance, metavar="TOL",
+                        help=f"with -n auto: the largest relRMS error on each effect simulated, as 2%% or 0.02 "
+                        f"(default {100 * DEFAULT_TOLERANCE:g}%%)")
+    parser.add_argument("--max-n", type=_positive_int, default=1024, metavar="N",
+                        help="with -n auto: the largest N tried (default 1024)")
     parser.add_argument("-o", "--output", metavar="OUT",
                         help="rig layer to write (default: STAGE with .lightcut.usda)")
     parser.add_argument("--dome", metavar="PATH", help="prim path of the dome, if the stage has several")
     parser.add_argument("--angle", type=_angle, metavar="DEG",
                         help="inputs:angle of every light in degrees (default: from each region's spread)")
     parser.add_argument("--dome-mode", choices=("replace", "hybrid", "add", "deactivate"),
-                        help="what the rig does to the dome: replace (default: its lighting off, still "
+                        help="what the rig does to the dome: replace (its lighting off, still "
                         "visible), hybrid (it keeps specular, the lights take diffuse and shadows), "
-                        "add (untouched: light counted twice), deactivate (active = false)")
+                        "add (untouched: light counted twice), deactivate (active = false); default: "
+                        "hybrid where a near-mirror or smooth glossy surface is lit, else replace")
     parser.add_argument("--keep-dome", action="store_true",
                         help="leave the dome lighting (default: the rig turns its diffuse and specular off)")
     parser.add_argument("--sublayer", nargs="?", const=True, default=False, metavar="WRAPPER",
@@ -188,9 +211,10 @@ def build_parser() -> argparse.ArgumentParser:
                         "debevec2005 is the plain median cut)")
     parser.add_argument("--force", action="store_true",
                         help="replace output files that usdlightcut did not write")
-    parser.add_argument("--report", nargs="?", const="diffuse,glossy,shadow", type=_effects, metavar="EFFECTS",
-                        help="then measure the rig against the dome: diffuse, glossy and shadow error, "
-                        "energy, render cost (default all; e.g. --report diffuse)")
+    parser.add_argument("--report", nargs="?", const="scene", type=_effects, metavar="EFFECTS",
+                        help="then measure the rig against the dome with the full evaluator: energy and the "
+                        "effects the scene uses (glossy at its roughnesses), or those given: diffuse, glossy "
+                        "(at GGX alpha 0.2, 0.5, 0.8), shadow (e.g. --report diffuse,glossy,shadow)")
     parser.add_argument("--json", action="store_true", help="print a JSON report on stdout")
     parser.add_argument("-q", "--quiet", action="store_true", help="print nothing on success")
     parser.add_argument("--version", action="version", version=f"usdlightcut {__version__}")
@@ -214,6 +238,20 @@ def _summary(report: dict) -> str:
         scene = report["scene"]
         lines.append(f"the scene uses: {', '.join(scene['effects'])} ({scene['surfaces']} lit surfaces"
                      + (f", seen by {', '.join(scene['cameras'])})" if scene["cameras"] else ", no camera)"))
+    plan = report.get("plan")
+    if plan:
+        lines.append(f"dome mode {plan['domeMode']}: {plan['reason']}")
+        lines.append(f"the lights carry {', '.join(plan['lightsCarry']) or 'nothing the scene shows'}"
+                     + (f"; the dome keeps {', '.join(plan['domeCarries'])}" if plan["domeCarries"] else ""))
+    budget = report.get("budget")
+    if budget:
+        errors = ", ".join(f"{effect} {_percent(error)}" for effect, error in budget["errors"].items())
+        tried = " ".join(str(step["n"]) for step in budget["steps"])
+        lines.append(
+            f"N={budget['n']} {'meets' if budget['met'] else 'is the best of the ladder, and misses'} the "
+            f"tolerance {100 * budget['tolerance']:g}%" + (f": {errors}" if errors else " (nothing to simulate)")
+            + f" (tried N = {tried})"
+        )
     if report["wrapper"]:
         lines.append(f"wrapper stage {report['wrapper']}")
     if report["otherOutputs"]:
@@ -246,7 +284,8 @@ def _check_parser() -> argparse.ArgumentParser:
     parser.add_argument("stage", help="the source stage")
     parser.add_argument("rig", nargs="?", help="the rig layer (default: STAGE with .lightcut.usda)")
     parser.add_argument("--dome", metavar="PATH", help="prim path of the dome")
-    parser.add_argument("-n", type=_positive_int, metavar="N", help="also require this N")
+    parser.add_argument("-n", type=_light_count, metavar="N", help="also require this N (or auto)")
+    parser.add_argument("--tolerance", type=_tolerance, metavar="TOL", help="also require an automatic N at this tolerance")
     parser.add_argument("--method", choices=list(METHODS), help="also require this method")
     parser.add_argument("--angle", type=_angle, metavar="DEG", help="also require this fixed angle")
     parser.add_argument("--keep-dome", action="store_true", default=None,
@@ -299,7 +338,7 @@ def _check(argv: list[str]) -> int:
     def work() -> int:
         result = check_rig(arguments.stage, arguments.rig, dome=arguments.dome, n=arguments.n,
                            method=arguments.method, angle=arguments.angle, keep_dome=arguments.keep_dome,
-                           dome_mode=arguments.dome_mode)
+                           dome_mode=arguments.dome_mode, tolerance=arguments.tolerance)
         if arguments.json:
             _print(json.dumps({"rig": result.rig_path, "dome": result.dome_path, "upToDate": result.up_to_date,
                                "reasons": result.reasons}, indent=2, sort_keys=True))
@@ -344,6 +383,8 @@ def _convert(argv: list[str]) -> int:
         conversion = convert(
             arguments.stage,
             n=arguments.n,
+            tolerance=arguments.tolerance,
+            max_n=arguments.max_n,
             output=arguments.output,
             dome=arguments.dome,
             angle=arguments.angle,
@@ -372,8 +413,12 @@ def _convert(argv: list[str]) -> int:
             from usdlightcut.pipeline import evaluate_rig
 
             start = perf_counter()
+            plan = conversion.plan
+            scene = arguments.report == "scene"
             report["evaluation"] = evaluate_rig(
-                arguments.stage, conversion.output_path, dome=conversion.dome_path, effects=arguments.report,
+                arguments.stage, conversion.output_path, dome=conversion.dome_path,
+                effects=plan.effects if scene else arguments.report,
+                glossy_alpha=(plan.glossy_alpha or None) if scene else None,
                 bad_texels=arguments.bad_texels, colorspace=arguments.colorspace, time=arguments.time,
             )
             report["timings"]["evaluation"] = round(perf_counter() - start, 6)

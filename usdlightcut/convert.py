@@ -107,6 +107,8 @@ def cut_environment(
     angle: float | None = None,
     table: SummedAreaTable | None = None,
     luminance_weights: np.ndarray = BT709_LUMINANCE,
+    regions: list[Region] | None = None,
+    fit_targets: dict | None = None,
 ) -> CutResult:
     """
     Cut a latlong environment into ``n`` regions and make their lights.
@@ -130,6 +132,12 @@ def cut_environment(
         built.
     luminance_weights
         Of the texture's colour space (:mod:`usdlightcut.colorspace`).
+    regions
+        The method's regions for ``n``, if already cut (a refined cut, see
+        :func:`usdlightcut.sampling.refinable_sampler`).
+    fit_targets
+        A dict to keep the irradiance fit's targets in, across calls on the
+        same map and scale (:func:`usdlightcut.refit.refit_environment`).
 
     Examples
     --------
@@ -150,7 +158,8 @@ def cut_environment(
 
     spec = method_named(method)
     start = perf_counter()
-    regions = sample_regions(sat, n, spec.sampler)
+    if regions is None:
+        regions = sample_regions(sat, n, spec.sampler)
     timings["cut"] = perf_counter() - start
 
     start = perf_counter()
@@ -160,7 +169,7 @@ def cut_environment(
     timings["region statistics"] = perf_counter() - start
     if spec.refit:
         start = perf_counter()
-        lights = refit_environment(rgb, lights, scale=scale, luminance_weights=luminance_weights)
+        lights = refit_environment(rgb, lights, scale=scale, luminance_weights=luminance_weights, targets=fit_targets)
         # A light the fit gave no energy would cost render time and add nothing.
         lights = [light for light in lights if np.any(light.illuminance > 0)]
         timings["irradiance fit"] = perf_counter() - start
@@ -192,6 +201,8 @@ class Conversion:
     warnings: list[str] = field(default_factory=list)
     extra_outputs: list[str] = field(default_factory=list)
     scene: object | None = None  #: :class:`usdlightcut.scene.SceneEffects` of the stage
+    plan: object | None = None  #: :class:`usdlightcut.budget.Plan`: dome mode, effects the lights carry
+    budget: dict | None = None  #: ``-n auto``: tolerance, steps tried, the chosen rig's errors
 
     @property
     def lights(self) -> list[DistantLight]:
@@ -224,6 +235,16 @@ class Conversion:
                 "surfaces": len(self.scene.surfaces),
                 "cameras": list(self.scene.cameras),
             },
+            "domeMode": None if self.plan is None else self.plan.dome_mode,
+            "plan": None if self.plan is None else {
+                "domeMode": self.plan.dome_mode,
+                "reason": self.plan.reason,
+                "simulated": list(self.plan.effects),
+                "glossyRoughness": list(self.plan.glossy_roughness),
+                "lightsCarry": list(self.plan.lights_carry),
+                "domeCarries": list(self.plan.dome_carries),
+            },
+            "budget": self.budget,
         }
 
 
@@ -360,8 +381,8 @@ def _checked_options(*, method, radius, multiplier, steps, preview, dome_mode, k
         raise BadInputError(f"--multiplier must be >= 0, got {multiplier}")
     if steps and not preview:
         raise BadInputError("--steps needs --preview")
-    dome_mode = dome_mode or ("add" if keep_dome else "replace")
-    if dome_mode not in DOME_MODES:
+    dome_mode = dome_mode or ("add" if keep_dome else None)
+    if dome_mode is not None and dome_mode not in DOME_MODES:
         raise BadInputError(f"--dome-mode must be one of {', '.join(DOME_MODES)}, not {dome_mode!r}")
     if keep_dome and dome_mode != "add":
         raise BadInputError(f"--keep-dome means --dome-mode add, not {dome_mode}")
@@ -430,10 +451,102 @@ def load_environment(source, *, bad_texels: str = "zero", colorspace: str | None
     return Environment(texture, digest, layout, layout_reason, color_space, timings)
 
 
+def _checked_budget(n, tolerance, max_n) -> tuple[int | str, float | None]:
+    """``n`` (a count or ``"auto"``) and the tolerance, checked."""
+    from usdlightcut.budget import DEFAULT_TOLERANCE
+
+    if isinstance(n, str) and n != "auto":
+        raise BadInputError(f"-n is a number of lights or 'auto', not {n!r}")
+    if n == "auto":
+        tolerance = DEFAULT_TOLERANCE if tolerance is None else tolerance
+        if not 0.0 < float(tolerance) < 1.0:
+            raise BadInputError(f"--tolerance must be above 0 and below 1 (100%), got {tolerance}")
+        if not int(max_n) >= 1:
+            raise BadInputError(f"--max-n must be at least 1, got {max_n}")
+        return n, float(tolerance)
+    if tolerance is not None:
+        raise BadInputError(f"--tolerance sets an automatic N; it cannot go with -n {n}")
+    if int(n) < 1:
+        raise BadInputError(f"-n must be at least 1, got {n}")
+    return int(n), None
+
+
+#: The budget's diffuse and glossy truths have a quarter of the evaluator's
+#: blocks: 4× faster, about 2× its aggregation error (1e-4 to 8e-4 on the
+#: samples, against tolerances of 0.5 % and up), which the search adds to
+#: every error. The shadow truth is cheap and its error first order: all
+#: of its blocks (single texels up to 1024×512).
+BUDGET_BLOCKS = {"diffuse": 0.25, "glossy": 0.25, "shadow": 1.0}
+
+
+def _auto_cut(environment, source, plan, *, tolerance, max_n, method, angle, table, progress):
+    """
+    ``-n auto``: the first N of the ladder whose rig meets ``tolerance`` on
+    the effects of ``plan``, refining one cut and against one computation of
+    the dome's truth (:mod:`usdlightcut.budget`). Returns the chosen rig,
+    the budget's report and timings.
+    """
+    from usdlightcut.budget import AUTO_LADDER, effect_errors, smallest_n
+    from usdlightcut.evaluate import GLOSSY_ROUGHNESS, DomeReference
+    from usdlightcut.pipeline import world_up
+    from usdlightcut.sampling import refinable_sampler
+
+    rgb, weights = environment.texture.rgb, environment.color_space[1]
+    timings = {}
+    reference = None
+    if plan.effects:
+        start = perf_counter()
+        with progress.step(f"the dome's truth for {', '.join(plan.effects)}"):
+            reference = DomeReference(
+                rgb, scale=source.radiance_scale, rotation=source.rotation, luminance_weights=weights,
+                up=world_up(source.up_axis), effects=plan.effects, glossy_alpha=plan.glossy_alpha or GLOSSY_ROUGHNESS,
+                blocks=BUDGET_BLOCKS,
+            )
+        timings["dome truth"] = perf_counter() - start
+    # A truth made of single texels is the texture itself: nothing to add.
+    margins = {} if reference is None else {
+        effect: value["quarterBlocksChange"] if value["texelsPerBlock"] > 1 else 0.0
+        for effect, value in reference.aggregation.items()}
+    ladder = tuple(count for count in AUTO_LADDER if count < max_n) + (int(max_n),)
+    sampler = refinable_sampler(table, method_named(method).sampler)
+    evaluation = [0.0]
+    targets: dict = {}
+
+    def measure(count: int):
+        cut = cut_environment(rgb, count, scale=source.radiance_scale, rotation=source.rotation, method=method,
+                              angle=angle, table=table, luminance_weights=weights, regions=sampler.regions(count),
+                              fit_targets=targets)
+        if reference is None:  # nothing the lights carry is seen: any N is exact
+            return {}, cut
+        start = perf_counter()
+        errors = effect_errors(reference.evaluate(cut.lights), plan)
+        evaluation[0] += perf_counter() - start
+        return errors, cut
+
+    with progress.step(f"choosing N for {100 * tolerance:g}%"):
+        # Conservative: what the truth itself may be off by counts against the rig.
+        chosen, steps, met = smallest_n(measure, tolerance, ladder, margins=margins)
+    searched = sum(step.seconds for step in steps)
+    timings["cut and fit (every N tried)"] = searched - evaluation[0]
+    timings["evaluation (every N tried)"] = evaluation[0]
+    budget = {
+        "tolerance": tolerance,
+        "maxN": int(max_n),
+        "met": met,
+        "n": chosen.n,
+        "errors": dict(chosen.errors),
+        "steps": [{"n": step.n, "errors": dict(step.errors), "seconds": round(step.seconds, 6)} for step in steps],
+        "evaluatorError": margins,
+    }
+    return chosen.result, budget, timings
+
+
 def convert(
     stage_path: str,
     *,
-    n: int = DEFAULT_N,
+    n: int | str = "auto",
+    tolerance: float | None = None,
+    max_n: int = 1024,
     output: str | None = None,
     dome: str | None = None,
     angle: float | None = None,
@@ -463,7 +576,15 @@ def convert(
     stage_path
         Any stage USD opens; it is never modified.
     n
-        Number of regions (lights; regions without energy make none).
+        Number of regions (lights; regions without energy make none), or
+        ``"auto"`` (default): the smallest N of
+        :data:`usdlightcut.budget.AUTO_LADDER` whose rig meets ``tolerance``
+        on the effects the scene uses (:mod:`usdlightcut.budget`).
+    tolerance
+        With ``n="auto"``: the largest relRMS error allowed on each effect
+        simulated (default :data:`usdlightcut.budget.DEFAULT_TOLERANCE`).
+    max_n
+        With ``n="auto"``: the largest N tried.
     output
         The rig layer's path; default ``<stage>.lightcut.usda`` beside the
         stage. ``.usdc`` writes a crate file.
@@ -474,8 +595,10 @@ def convert(
     keep_dome
         Do not switch the dome's lighting off: ``dome_mode="add"``.
     dome_mode
-        ``replace`` (default), ``hybrid``, ``add`` or ``deactivate``; see
-        :func:`usdlightcut.writers.build_rig_layer`.
+        ``replace``, ``hybrid``, ``add`` or ``deactivate``; see
+        :func:`usdlightcut.writers.build_rig_layer`. Default: from the
+        scene (:func:`usdlightcut.budget.plan_effects`): hybrid where a
+        near-mirror or smooth glossy surface is lit, else replace.
     sublayer
         Also write a wrapper stage that sublayers the rig over the source:
         ``True`` for ``<stage>.lit.usda``, or a path.
@@ -526,6 +649,7 @@ def convert(
         method=method, radius=radius, multiplier=multiplier, steps=steps, preview=preview,
         dome_mode=dome_mode, keep_dome=keep_dome, variants=variants,
     )
+    n, tolerance = _checked_budget(n, tolerance, max_n)
     progress = progress or Progress(enabled=False)
     timings: dict[str, float] = {}
     output = output or default_output_path(stage_path)
@@ -554,13 +678,18 @@ def convert(
         )
     from pxr import Tf
 
+    from usdlightcut.budget import plan_effects
     from usdlightcut.scene import analyse_scene
 
-    try:  # a report: an odd material must not cost the conversion
+    try:  # an odd material must not cost the conversion
         scene = analyse_scene(stage, source.path)
     except (Tf.ErrorException, ValueError, TypeError) as error:
         scene = None
         warnings.append(f"scene analysis skipped: {' '.join(str(error).split())}")
+    dome_mode_rule = "auto" if dome_mode is None else "asked"
+    plan = plan_effects(scene, dome_mode)
+    dome_mode = plan.dome_mode
+    warnings.extend(plan.warnings)
     timings["stage"] = perf_counter() - start
     if dome_mode == "add":
         warnings.append(f"{source.path} keeps lighting (--dome-mode add): its light is counted twice")
@@ -584,22 +713,36 @@ def convert(
     space, weights, space_source = environment.color_space
     timings.update(environment.timings)
 
-    with progress.step(f"cutting into {n} regions"):
-        start = perf_counter()
-        table = energy_table(texture.rgb, source.radiance_scale, weights)
-        table_time = perf_counter() - start
-        result = cut_environment(
-            texture.rgb,
-            n,
-            scale=source.radiance_scale,
-            rotation=source.rotation,
-            method=method,
-            angle=angle,
-            table=table,
-            luminance_weights=weights,
+    start = perf_counter()
+    table = energy_table(texture.rgb, source.radiance_scale, weights)
+    timings["energy table"] = perf_counter() - start
+    budget = None
+    if n == "auto":
+        result, budget, budget_timings = _auto_cut(
+            environment, source, plan, tolerance=tolerance, max_n=max_n, method=method, angle=angle, table=table,
+            progress=progress,
         )
-    timings.update(result.timings)
-    timings["energy table"] = table_time
+        timings.update(budget_timings)
+        n = budget["n"]
+        if not budget["met"]:
+            worst = ", ".join(f"{effect} {100 * error:.3g}%" for effect, error in budget["errors"].items())
+            warnings.append(
+                f"no N up to {max_n} meets the tolerance {100 * tolerance:g}%: the best, N={n}, has {worst}; "
+                "allow more (--tolerance, --max-n) or give the dome what lights do badly (--dome-mode hybrid)"
+            )
+    else:
+        with progress.step(f"cutting into {n} regions"):
+            result = cut_environment(
+                texture.rgb,
+                n,
+                scale=source.radiance_scale,
+                rotation=source.rotation,
+                method=method,
+                angle=angle,
+                table=table,
+                luminance_weights=weights,
+            )
+        timings.update({key: value for key, value in result.timings.items() if key != "energy table"})
     if not result.total_energy > 0:
         raise BadInputError(
             f"{source.path} emits no light: its texture is black (or all bad texels) "
@@ -617,6 +760,10 @@ def convert(
         _write_outputs(
             stage, stage_path, source, texture, result, table,
             n=n, method=method, angle=angle, dome_mode=dome_mode, variants=variants,
+            budget_record={"nRule": "fixed" if budget is None else "auto", "domeModeRule": dome_mode_rule,
+                           **({} if budget is None else {"tolerance": float(tolerance)}),
+                           **({"budget": plan.signature()} if budget is not None or dome_mode_rule == "auto"
+                              else {})},
             bad_texels=bad_texels, digest=digest, color_space=(space, weights, space_source),
             animation=_animation(texture.rgb, result, source, weights),
             output=output, wrapper=wrapper, maxscript=maxscript, radius=radius,
@@ -645,12 +792,14 @@ def convert(
         timings=timings,
         warnings=warnings,
         scene=scene,
+        plan=plan,
+        budget=budget,
         extra_outputs=[path for path, kind in outputs if path not in (output, wrapper)],
     )
 
 
 def _write_outputs(
-    stage, stage_path, source, texture, result, table, *, n, method, angle, dome_mode, variants,
+    stage, stage_path, source, texture, result, table, *, n, method, angle, dome_mode, variants, budget_record,
     bad_texels, digest, color_space, animation,
     output, wrapper, maxscript, radius, multiplier, json_path, preview, preview_width, steps,
 ) -> None:
@@ -686,6 +835,7 @@ def _write_outputs(
             "animatedSamples": len(source.animated_times),
             "badTexels": bad_texels,
             "domeMode": dome_mode,
+            **budget_record,
         }
 
     shared = {

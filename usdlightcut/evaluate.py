@@ -131,6 +131,7 @@ def environment_irradiance(
     scale: np.ndarray | None = None,
     rotation: np.ndarray | None = None,
     block: int = 1,
+    single: bool = False,
 ) -> tuple[np.ndarray, float]:
     """
     Irradiance ``E(n) = ∫ L(ω) max(0, n·ω) dω`` of a latlong environment.
@@ -147,6 +148,9 @@ def environment_irradiance(
         Dome-to-world rotation.
     block
         Texels per block side (1 = exact per texel).
+    single
+        float32 products summed in float64 (relative rounding about 1e-7,
+        far below a block's aggregation error; half the time).
 
     Returns
     -------
@@ -167,7 +171,7 @@ def environment_irradiance(
     block = max(1, int(block))
     _, moment = _blocks(rgb, scale, block)
     normals_local = np.asarray(normals, np.float64) @ rotation  # n·(R m) = (Rᵀn)·m
-    result = moment_irradiance(normals_local, moment)
+    result = moment_irradiance(normals_local, moment, single=single)
     block_angle = block * math.pi / rgb.shape[0]
     bound = math.sin(min(block_angle * math.sqrt(2.0), math.pi / 2)) if block > 1 else 0.0
     return result, bound
@@ -457,6 +461,16 @@ class DomeReference:
         The world's up (the ground normal of the shadow case).
     effects
         Some of :data:`EFFECTS`.
+    glossy_alpha
+        GGX roughnesses α of the glossy effect (default
+        :data:`GLOSSY_ROUGHNESS`; a scene's, see :mod:`usdlightcut.budget`).
+    blocks
+        Fraction of the default block counts (:data:`DIFFUSE_CELLS`, …),
+        or a dict of them by effect: ``0.25`` is 4× faster and leaves about
+        2× the aggregation error, which ``aggregation`` reports as always,
+        with ``texelsPerBlock`` (1: the truth is the texture's own texels).
+
+    The diffuse truth uses float32 products (rounding 1e-7 relative).
     """
 
     def __init__(
@@ -468,6 +482,8 @@ class DomeReference:
         luminance_weights: np.ndarray = BT709_LUMINANCE,
         up: np.ndarray = np.array([0.0, 1.0, 0.0]),
         effects=EFFECTS,
+        glossy_alpha=GLOSSY_ROUGHNESS,
+        blocks: float | dict = 1.0,
     ):
         unknown = sorted(set(effects) - set(EFFECTS))
         if unknown:
@@ -482,32 +498,44 @@ class DomeReference:
         totals = row_solid_angles(height, width) @ rgb.sum(axis=1, dtype=np.float64)
         self.energy = float(totals @ (scale * self.weights))
         self.aggregation: dict = {}
+        fraction = blocks if isinstance(blocks, dict) else dict.fromkeys(EFFECTS, blocks)
+        fraction = {effect: float(fraction.get(effect, 1.0)) for effect in EFFECTS}
         if "diffuse" in self.effects:
             self.normals = sphere_normals(DIFFUSE_NORMALS)
-            block = block_size(height, width, DIFFUSE_CELLS)
-            self.diffuse, bound = environment_irradiance(rgb, self.normals, scale=scale, rotation=rotation, block=block)
-            coarse, _ = environment_irradiance(rgb, self.normals, scale=scale, rotation=rotation, block=2 * block)
+            block = block_size(height, width, int(DIFFUSE_CELLS * fraction["diffuse"]))
+            self.diffuse, bound = environment_irradiance(rgb, self.normals, scale=scale, rotation=rotation, block=block,
+                                                         single=True)
+            coarse, _ = environment_irradiance(rgb, self.normals, scale=scale, rotation=rotation, block=2 * block,
+                                               single=True)
             rms = float(np.sqrt(np.mean((self.diffuse @ self.weights) ** 2)))
             self.aggregation["diffuse"] = {
                 "quarterBlocksChange": irradiance_error(self.diffuse, coarse)["relRMS"],
                 "bound": bound * self.energy / rms if rms > 0 else 0.0,
+                "texelsPerBlock": block,
             }
             self._render_cost = _sampling_moments(rgb, self.normals, cells=RENDER_COST_CELLS, **kw)
         if "glossy" in self.effects:
             self.configurations = glossy_configurations()
             self.glossy = {}
             worst = 0.0
-            for alpha in GLOSSY_ROUGHNESS:
-                self.glossy[alpha] = environment_glossy(rgb, *self.configurations, alpha, **kw)
-                coarse = environment_glossy(rgb, *self.configurations, alpha, cells=GLOSSY_CELLS // 4, **kw)
+            alphas = tuple(sorted({float(alpha) for alpha in glossy_alpha}))
+            if not alphas or min(alphas) <= 0 or max(alphas) > 1:
+                raise ValueError(f"GGX roughness must be in (0, 1], got {glossy_alpha}")
+            for alpha in alphas:
+                cells = int(GLOSSY_CELLS * fraction["glossy"])
+                self.glossy[alpha] = environment_glossy(rgb, *self.configurations, alpha, cells=cells, **kw)
+                coarse = environment_glossy(rgb, *self.configurations, alpha, cells=cells // 4, **kw)
                 worst = max(worst, irradiance_error(self.glossy[alpha], coarse)["relRMS"])
-            self.aggregation["glossy"] = {"quarterBlocksChange": worst}
+            self.aggregation["glossy"] = {"quarterBlocksChange": worst,
+                                          "texelsPerBlock": block_size(height, width, cells)}
         if "shadow" in self.effects:
             self.up = np.asarray(up, np.float64) / np.linalg.norm(up)
             self.points, self.centre = ground_points(self.up)
-            self.shadow = environment_shadow(rgb, self.points, self.up, self.centre, **kw)
-            coarse = environment_shadow(rgb, self.points, self.up, self.centre, cells=SHADOW_CELLS // 4, **kw)
-            self.aggregation["shadow"] = {"quarterBlocksChange": irradiance_error(self.shadow, coarse)["relRMS"]}
+            cells = int(SHADOW_CELLS * fraction["shadow"])
+            self.shadow = environment_shadow(rgb, self.points, self.up, self.centre, cells=cells, **kw)
+            coarse = environment_shadow(rgb, self.points, self.up, self.centre, cells=cells // 4, **kw)
+            self.aggregation["shadow"] = {"quarterBlocksChange": irradiance_error(self.shadow, coarse)["relRMS"],
+                                          "texelsPerBlock": block_size(height, width, cells)}
 
     def evaluate(
         self,
@@ -582,7 +610,7 @@ def evaluate_lights(rgb: np.ndarray, lights: list[DistantLight], *, effects=EFFE
     >>> e = 1000.0 * row_solid_angles(32, 64)[8]
     >>> light = DistantLight(texel_directions(32, 64)[8, 20], np.full(3, e), 0.0, Region(8, 9, 20, 21), 1.0)
     >>> report = evaluate_lights(rgb, [light], scale=np.ones(3), rotation=np.eye(3), effects=("diffuse",))
-    >>> report["diffuse"]["relRMS"] < 1e-12, round(report["energy"], 12)
+    >>> report["diffuse"]["relRMS"] < 1e-6, round(report["energy"], 12)
     (True, 1.0)
     """
     evaluate_keys = {"specular_lights", "dome_diffuse", "dome_specular"}

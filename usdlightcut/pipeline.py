@@ -81,12 +81,16 @@ def _version_key(version: str) -> tuple[str, ...]:
     return tuple(version.split(".")[:2])
 
 
-def _requested(n, method, angle, dome_mode, variants, bad_texels) -> dict:
+def _requested(n, method, angle, dome_mode, variants, bad_texels, tolerance=None) -> dict:
     """The parameters a caller asked for, as a rig records them (None: not asked)."""
+    from usdlightcut.budget import DEFAULT_TOLERANCE
     from usdlightcut.convert import ANGLE_RULE, angle_rule
 
     requested = {}
-    if n is not None:
+    if n == "auto" or (n is None and tolerance is not None):
+        requested["nRule"] = "auto"
+        requested["tolerance"] = float(DEFAULT_TOLERANCE if tolerance is None else tolerance)
+    elif n is not None:
         requested["n"] = int(n)
     if method is not None:
         requested["method"] = method
@@ -116,7 +120,8 @@ def read_provenance(rig_path: str) -> dict | None:
 
 
 #: Recorded values of rigs from before a parameter was recorded.
-_DEFAULTS = {"variants": "", "badTexels": "zero", "domeMode": "replace", "angleRule": "spread"}
+_DEFAULTS = {"variants": "", "badTexels": "zero", "domeMode": "replace", "angleRule": "spread",
+             "nRule": "fixed", "domeModeRule": "asked"}
 
 
 def _differences(recorded: dict, current: dict) -> list[str]:
@@ -139,6 +144,37 @@ def _differences(recorded: dict, current: dict) -> list[str]:
     if _version_key(version) != _version_key(__version__):
         reasons.append(f"made by usdlightcut {version or '?'}, now {__version__}")
     return reasons
+
+
+def _budget_changes(stage, source, recorded: dict, requested: dict) -> list[str]:
+    """
+    Why a rig whose N or dome mode came from the scene (``-n auto``, no
+    ``--dome-mode``) no longer fits it: the plan it was budgeted for changed
+    (a glossy material added, a camera, an occluder).
+    """
+    from pxr import Tf
+
+    from usdlightcut.budget import plan_effects
+    from usdlightcut.scene import analyse_scene
+
+    if "budget" not in recorded:
+        return []
+    auto_n = recorded.get("nRule") == "auto" and "n" not in requested
+    auto_mode = recorded.get("domeModeRule") == "auto" and "domeMode" not in requested
+    if not (auto_n or auto_mode):
+        return []
+    try:
+        scene = analyse_scene(stage, source.path)
+    except (Tf.ErrorException, ValueError, TypeError):
+        scene = None
+    # The scene's plan under the rig's own mode where it was asked (or is
+    # asked now: a new mode is a reason of its own).
+    mode = None if auto_mode else recorded.get("domeMode")
+    now = plan_effects(scene, mode).signature()
+    had = str(recorded["budget"])
+    if auto_n and now != had or auto_mode and now.split(":")[0] != had.split(":")[0]:
+        return [f"the scene's effects changed: {had!r} -> {now!r}"]
+    return []
 
 
 def _provenance_now(source) -> dict:
@@ -166,12 +202,16 @@ def check_rig(
     dome_mode: str | None = None,
     variants: list[int] | None = None,
     bad_texels: str | None = None,
+    tolerance: float | None = None,
 ) -> CheckResult:
     """
     Is the rig at ``rig_path`` (default ``<stage>.lightcut.usda``) up to date
     with the dome of ``stage_path``? Parameters given are compared with the
-    rig's (``angle="spread"`` asks for the spread rule); parameters left None
-    are not. Without ``dome``, the stage's only dome, or the rig's own.
+    rig's (``angle="spread"`` asks for the spread rule; ``n="auto"`` an
+    automatic N at ``tolerance``); parameters left None are not. A rig whose
+    N or dome mode came from the scene is also stale when the scene's
+    effects changed. Without ``dome``, the stage's only dome, or the rig's
+    own.
 
     Raises
     ------
@@ -195,12 +235,13 @@ def check_rig(
     current = _provenance_now(source)
     if keep_dome is not None and dome_mode is None:
         dome_mode = "add" if keep_dome else "replace"
-    current["requested"] = _requested(n, method, angle, dome_mode, variants, bad_texels)
+    current["requested"] = _requested(n, method, angle, dome_mode, variants, bad_texels, tolerance)
     result = CheckResult(stage_path=stage_path, rig_path=rig_path, dome_path=source.path)
     if recorded is None:
         result.reasons.append(f"no rig at {rig_path}")
     else:
         result.reasons.extend(_differences(recorded, current))
+        result.reasons.extend(_budget_changes(stage, source, recorded, current["requested"]))
     return result
 
 
@@ -261,6 +302,7 @@ def publish(
     dome_mode: str | None = None,
     variants: list[int] | None = None,
     bad_texels: str | None = None,
+    tolerance: float | None = None,
     **options,
 ) -> PublishResult:
     """
@@ -270,12 +312,13 @@ def publish(
     otherwise write nothing.
 
     Parameters not given keep the existing rig's (or the defaults for a new
-    rig): N, method, angle rule (``angle="spread"`` returns to it), dome
-    mode, LOD variants, bad-texel rule. ``options`` go to
+    rig): N (an automatic N stays automatic, at its tolerance), method,
+    angle rule (``angle="spread"`` returns to it), dome mode (one chosen
+    from the scene is chosen again), LOD variants, bad-texel rule. ``options`` go to
     :func:`usdlightcut.convert`. Safe with several publishers at once: the
     conversion runs under a lock, after checking again.
     """
-    from usdlightcut.convert import ANGLE_RULE, DEFAULT_N, convert, default_output_path
+    from usdlightcut.convert import ANGLE_RULE, convert, default_output_path
     from usdlightcut.methods import DEFAULT_METHOD
 
     if "output" in options:
@@ -284,7 +327,7 @@ def publish(
     if keep_dome is not None and dome_mode is None:
         dome_mode = "add" if keep_dome else "replace"
     arguments = dict(dome=dome, n=n, method=method, angle=angle, dome_mode=dome_mode,
-                     variants=variants, bad_texels=bad_texels)
+                     variants=variants, bad_texels=bad_texels, tolerance=tolerance)
     missing = [options[key] for key in _EXTRA_OUTPUTS if options.get(key) and not os.path.exists(options[key])]
 
     def needed():
@@ -308,14 +351,22 @@ def publish(
             angle = None
         if variants is None and recorded.get("variants"):
             variants = [int(v) for v in str(recorded["variants"]).split(",")]
+        if n is None:
+            automatic = not recorded or recorded.get("nRule") == "auto" or tolerance is not None
+            n = "auto" if automatic else int(recorded["n"])
+        if n == "auto" and tolerance is None and recorded.get("nRule") == "auto":
+            tolerance = float(recorded.get("tolerance"))
+        if dome_mode is None and recorded and recorded.get("domeModeRule", "asked") == "asked":
+            dome_mode = recorded.get("domeMode", "replace")
         conversion = convert(
             stage_path,
             output=rig_path,
             dome=again.dome_path,
-            n=int(n if n is not None else recorded.get("n", DEFAULT_N)),
+            n=n,
+            tolerance=tolerance if n == "auto" else None,
             method=method or recorded.get("method") or DEFAULT_METHOD,
             angle=angle,
-            dome_mode=dome_mode or recorded.get("domeMode") or "replace",
+            dome_mode=dome_mode,
             variants=variants,
             bad_texels=bad_texels or recorded.get("badTexels", "zero"),
             colorspace=options.pop("colorspace", None)
@@ -494,6 +545,7 @@ def evaluate_rig(
     bad_texels: str = "zero",
     colorspace: str | None = None,
     time: float | None = None,
+    glossy_alpha=None,
 ) -> dict:
     """
     Errors of the rig layer ``rig_path`` (any rig: ours or not) against the
@@ -502,13 +554,14 @@ def evaluate_rig(
     The rig is sublayered over the stage and read as a renderer reads
     UsdLux: its DistantLights beside the dome (``<dome>_lightcut``) and
     whatever of the dome still lights in the composition (hybrid mode keeps
-    its specular; add mode all of it).
+    its specular; add mode all of it). ``glossy_alpha``: the GGX α of the
+    glossy effect (default :data:`usdlightcut.evaluate.GLOSSY_ROUGHNESS`).
     """
     from pxr import Sdf, Tf, Usd
 
     from usdlightcut.convert import default_output_path, load_environment
     from usdlightcut.errors import require_file
-    from usdlightcut.evaluate import EFFECTS, DomeReference
+    from usdlightcut.evaluate import EFFECTS, GLOSSY_ROUGHNESS, DomeReference
     from usdlightcut.stage import default_time, open_stage, read_dome
     from usdlightcut.writers import rig_scope_path
 
@@ -544,6 +597,7 @@ def evaluate_rig(
         luminance_weights=environment.color_space[1],
         up=world_up(source.up_axis),
         effects=effects,
+        glossy_alpha=GLOSSY_ROUGHNESS if glossy_alpha is None else tuple(glossy_alpha),
     )
     # Relative to what the dome gave in the source stage.
     report = reference.evaluate(

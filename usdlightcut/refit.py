@@ -447,10 +447,12 @@ def refit_environment(
     *,
     scale: np.ndarray,
     luminance_weights: np.ndarray,
+    targets: dict | None = None,
 ) -> list[DistantLight]:
     """
     :func:`refit_lights` against the irradiance of ``rgb``, with a target
-    sized for the light count: up to :data:`MOVE_LIMIT` lights the
+    sized for the light count (kept in ``targets``, if given, for the next
+    fit of the same map and scale: the budget fits many N): up to :data:`MOVE_LIMIT` lights the
     directions move too; above it only the weights are fitted (the cost of
     moving grows as N², and many lights leave little to gain from it).
     A map with fewer than :data:`MIN_TEXELS_PER_LIGHT` texels per light
@@ -472,6 +474,10 @@ def refit_environment(
         normals, cells = FIT_NORMALS, TARGET_CELLS
     else:
         normals, cells = max(2 * FIT_NORMALS, 4 * count), 256 * count
-    target = irradiance_target(rgb, scale=scale, luminance_weights=luminance_weights,
-                               normals=fit_normals(normals), cells=cells)
+    target = None if targets is None else targets.get((normals, cells))
+    if target is None:
+        target = irradiance_target(rgb, scale=scale, luminance_weights=luminance_weights,
+                                   normals=fit_normals(normals), cells=cells)
+        if targets is not None:
+            targets[(normals, cells)] = target
     return refit_lights(lights, target, move=move)

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from typing import Callable
 
-from usdlightcut.sampling.median_cut_Debevec2005 import median_cut_Debevec2005
+from usdlightcut.sampling.median_cut_Debevec2005 import MedianCut, median_cut_Debevec2005
 from usdlightcut.sampling.summed_area import (
     BT709_LUMINANCE,
     Region,
@@ -28,6 +28,8 @@ __all__ = [
     "luminance_energy",
     "median_cut_Debevec2005",
     "SAMPLING_METHODS",
+    "REFINABLE_METHODS",
+    "refinable_sampler",
     "DEFAULT_METHOD",
     "sample_regions",
 ]
@@ -37,7 +39,32 @@ SAMPLING_METHODS: dict[str, Callable[[SummedAreaTable, int], list[Region]]] = {
     "debevec2005": median_cut_Debevec2005,
 }
 
+#: Samplers whose cut into more regions refines their cut into fewer: an
+#: object made from the table whose ``regions(n)`` continues where it stopped.
+REFINABLE_METHODS = {
+    "debevec2005": MedianCut,
+}
+
 DEFAULT_METHOD = "debevec2005"
+
+
+def refinable_sampler(sat: SummedAreaTable, method: str = DEFAULT_METHOD):
+    """
+    A refinable cut of the map behind ``sat`` by ``method``: ``regions(n)``
+    for growing ``n`` gives what :func:`sample_regions` gives for each.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> sat = SummedAreaTable.from_energy(np.ones((4, 8)))
+    >>> cut = refinable_sampler(sat)
+    >>> [len(cut.regions(n)) for n in (1, 2, 5)]
+    [1, 2, 5]
+    """
+    try:
+        return REFINABLE_METHODS[method](sat)
+    except KeyError:
+        raise ValueError(f"sampling method {method!r} cannot refine a cut") from None
 
 
 def sample_regions(

@@ -38,7 +38,7 @@ from typing import Callable
 
 from usdlightcut.sampling.summed_area import Region, SummedAreaTable
 
-__all__ = ["median_cut_Debevec2005", "split_axis", "best_split"]
+__all__ = ["median_cut_Debevec2005", "MedianCut", "split_axis", "best_split"]
 
 ROWS = 0
 COLUMNS = 1
@@ -185,6 +185,57 @@ def _split(region: Region, axis: int, sat: SummedAreaTable) -> tuple[Region, Reg
     return Region(r0, k, c0, c1), Region(k, r1, c0, c1)
 
 
+class MedianCut:
+    """
+    The median cut as a refinement: :meth:`regions` ``(n)`` continues
+    splitting from where the last call stopped, so a rig of more lights is
+    the rig of fewer lights with some regions split further — what an error
+    budget needs to try N = 1, 2, 3, 4, 6, … without cutting from scratch.
+
+    ``MedianCut(sat).regions(n)`` is :func:`median_cut_Debevec2005` ``(sat,
+    n)``, region for region and in the same order, whatever was asked
+    before; fewer regions than already cut cannot be asked for.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> sat = SummedAreaTable.from_energy(np.arange(64.0).reshape(8, 8))
+    >>> cut = MedianCut(sat)
+    >>> cut.regions(3) == median_cut_Debevec2005(sat, 3)
+    True
+    >>> cut.regions(7) == median_cut_Debevec2005(sat, 7)
+    True
+    """
+
+    def __init__(self, sat: SummedAreaTable):
+        self.sat = sat
+        height, width = sat.shape
+        whole = Region(0, height, 0, width)
+        self._done: list[Region] = []
+        # Max-heap on energy; the region's corner breaks ties deterministically.
+        self._heap = [(-sat.sum(whole), whole)]
+        self.n = 1
+
+    def regions(self, n: int) -> list[Region]:
+        """The ``min(n, H·W)`` regions of a cut into ``n``, ``n >=`` the last ``n`` asked."""
+        if n < 1:
+            raise ValueError(f"the number of regions must be >= 1, got {n}")
+        if n < self.n:
+            raise ValueError(f"this cut is already at {self.n} regions; it cannot go back to {n}")
+        self.n = n
+        height, width = self.sat.shape
+        heap, done = self._heap, self._done
+        while heap and len(heap) + len(done) < n:
+            _, region = heapq.heappop(heap)
+            axis = split_axis(region, height, width)
+            if axis is None:
+                done.append(region)
+                continue
+            for part in _split(region, axis, self.sat):
+                heapq.heappush(heap, (-self.sat.sum(part), part))
+        return done + [region for _, region in heap]
+
+
 def median_cut_Debevec2005(sat: SummedAreaTable, n: int) -> list[Region]:
     """
     Cut a latlong energy map into ``n`` regions of nearly equal energy.
@@ -201,7 +252,7 @@ def median_cut_Debevec2005(sat: SummedAreaTable, n: int) -> list[Region]:
     -------
     list of Region
         ``min(n, H·W)`` rectangles that tile the image, in no particular
-        order.
+        order (:class:`MedianCut` gives them one refinement at a time).
 
     References
     ----------
@@ -214,19 +265,4 @@ def median_cut_Debevec2005(sat: SummedAreaTable, n: int) -> list[Region]:
     >>> sorted(median_cut_Debevec2005(sat, 2))
     [Region(row0=0, row1=4, col0=0, col1=4), Region(row0=0, row1=4, col0=4, col1=8)]
     """
-    if n < 1:
-        raise ValueError(f"the number of regions must be >= 1, got {n}")
-    height, width = sat.shape
-    whole = Region(0, height, 0, width)
-    done: list[Region] = []
-    # Max-heap on energy; the region's corner breaks ties deterministically.
-    heap = [(-sat.sum(whole), whole)]
-    while heap and len(heap) + len(done) < n:
-        _, region = heapq.heappop(heap)
-        axis = split_axis(region, height, width)
-        if axis is None:
-            done.append(region)
-            continue
-        for part in _split(region, axis, sat):
-            heapq.heappush(heap, (-sat.sum(part), part))
-    return done + [region for _, region in heap]
+    return MedianCut(sat).regions(n)

@@ -1,0 +1,266 @@
+"""The error budget (#5): the effects a scene uses decide the dome mode, what is simulated, and N."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from pxr import Sdf, Usd, UsdGeom, UsdLux, UsdShade
+
+import usdlightcut.evaluate as evaluate
+from usdlightcut import convert
+from usdlightcut.budget import AUTO_LADDER, DEFAULT_TOLERANCE, plan_effects
+from usdlightcut.pipeline import check_rig, evaluate_rig, publish, read_provenance
+from usdlightcut.sampling import SummedAreaTable, median_cut_Debevec2005, refinable_sampler
+
+from conftest import SAMPLE_NAMES, SAMPLES, write_rgb_exr
+
+DOME = "/World/Sky"
+
+
+def sun_and_sky(height=128, width=256) -> np.ndarray:
+    """A blue sky, a grey ground and a sun 3° across, 2000× the sky: a map with a clear answer."""
+    theta = (np.arange(height) + 0.5) / height * np.pi
+    phi = (np.arange(width) + 0.5) / width * 2 * np.pi
+    t, p = np.meshgrid(theta, phi, indexing="ij")
+    d = np.stack([np.sin(p) * np.sin(t), np.cos(t), -np.cos(p) * np.sin(t)], -1)
+    rgb = np.where(d[..., 1:2] > 0, np.array([0.3, 0.5, 1.0]), np.array([0.2, 0.2, 0.2]))
+    sun = np.array([0.4, 0.7, 0.3]) / np.linalg.norm([0.4, 0.7, 0.3])
+    rgb = rgb + (d @ sun > np.cos(np.radians(1.5)))[..., None] * np.array([2000.0, 1800.0, 1500.0])
+    return rgb.astype(np.float32)
+
+
+def scene_stage(folder, *, material=None, ground=False, camera=False, name="stage.usda") -> str:
+    """A dome of :func:`sun_and_sky` over one sphere (``material``: UsdPreviewSurface inputs) and maybe a ground."""
+    write_rgb_exr(os.path.join(str(folder), "sky.exr"), sun_and_sky())
+    path = os.path.join(str(folder), name)
+    stage = Usd.Stage.CreateNew(path)
+    UsdGeom.Xform.Define(stage, "/World")
+    UsdLux.DomeLight.Define(stage, DOME).CreateTextureFileAttr(Sdf.AssetPath("./sky.exr"))
+    ball = UsdGeom.Sphere.Define(stage, "/World/Ball")
+    if material is not None:
+        look = UsdShade.Material.Define(stage, "/World/Looks/Look")
+        shader = UsdShade.Shader.Define(stage, "/World/Looks/Look/Surface")
+        shader.CreateIdAttr("UsdPreviewSurface")
+        for key, value in material.items():
+            shader.CreateInput(key, Sdf.ValueTypeNames.Float).Set(value)
+        look.CreateSurfaceOutput().ConnectToSource(shader.ConnectableAPI(), "surface")
+        UsdShade.MaterialBindingAPI.Apply(ball.GetPrim()).Bind(look)
+    if ground:
+        UsdGeom.Cube.Define(stage, "/World/Pedestal").AddTranslateOp().Set((0, -2, 0))
+    if camera:
+        UsdGeom.Camera.Define(stage, "/World/Camera")
+    stage.GetRootLayer().Save()
+    return path
+
+
+def run(*arguments):
+    return subprocess.run([sys.executable, "-m", "usdlightcut", *map(str, arguments)], capture_output=True, text=True)
+
+
+CLAY = {"roughness": 1.0}
+ROUGH_GLOSS = {"roughness": 0.75}
+CHROME = {"roughness": 0.02, "metallic": 1.0}
+
+
+class TestOnlyTheEffectsPresentAreSimulated:
+    def test_a_matte_sphere_simulates_diffuse_alone_and_needs_fewer_lights_than_a_glossy_one(self, tmp_path,
+                                                                                             monkeypatch):
+        (tmp_path / "m").mkdir()
+        matte = scene_stage(tmp_path / "m", material=CLAY)
+
+        def never(*args, **kwargs):
+            raise AssertionError("an effect the scene does not use was simulated")
+
+        with monkeypatch.context() as patch:
+            for name in ("environment_glossy", "lights_glossy", "environment_shadow", "lights_shadow"):
+                patch.setattr(evaluate, name, never)
+            conversion = convert(matte)
+        assert conversion.plan.effects == ("diffuse",) and conversion.plan.dome_mode == "replace"
+        assert list(conversion.budget["errors"]) == ["diffuse"]
+        assert conversion.budget["met"] and conversion.budget["errors"]["diffuse"] <= DEFAULT_TOLERANCE
+        report = conversion.report()
+        assert report["budget"]["n"] == conversion.n == report["n"]
+
+        (tmp_path / "g").mkdir()
+        glossy = convert(scene_stage(tmp_path / "g", material=ROUGH_GLOSS))
+        assert glossy.plan.effects == ("diffuse", "glossy") and glossy.plan.glossy_roughness == (0.75,)
+        assert set(glossy.budget["errors"]) == {"diffuse", "glossy r=0.75"}
+        assert glossy.n > conversion.n, (glossy.budget["steps"], conversion.budget["steps"])
+
+    def test_the_glossy_effect_is_evaluated_at_the_materials_roughness(self, tmp_path, monkeypatch):
+        seen = []
+        original = evaluate.environment_glossy
+
+        def spy(rgb, normals, views, alpha, **kwargs):
+            seen.append(alpha)
+            return original(rgb, normals, views, alpha, **kwargs)
+
+        monkeypatch.setattr(evaluate, "environment_glossy", spy)
+        convert(scene_stage(tmp_path, material=ROUGH_GLOSS), n="auto", tolerance=0.2)
+        assert set(seen) == {0.5625}  # α = r² for r = 0.75
+
+    def test_occluders_add_the_shadow_effect(self, tmp_path):
+        conversion = convert(scene_stage(tmp_path, material=CLAY, ground=True), tolerance=0.05)
+        assert conversion.plan.effects == ("diffuse", "shadow")
+        assert set(conversion.budget["errors"]) == {"diffuse", "shadow"}
+
+    def test_a_stage_without_geometry_is_budgeted_for_any_asset(self):
+        plan = plan_effects(type("Scene", (), {"surfaces": []})())
+        assert plan.effects == ("diffuse", "shadow") and plan.dome_mode == "replace"
+
+    def test_nothing_to_simulate_gives_one_light(self, tmp_path):
+        conversion = convert(scene_stage(tmp_path, material=CHROME))  # a lone chrome ball: the dome keeps it
+        assert conversion.plan.dome_mode == "hybrid" and conversion.plan.effects == ()
+        assert conversion.n == 1 and conversion.budget["errors"] == {} and conversion.budget["met"]
+
+
+class TestDomeMode:
+    def test_chrome_switches_to_hybrid_and_dome_mode_overrides_it(self, tmp_path):
+        stage = scene_stage(tmp_path, material=CHROME, ground=True)
+        hybrid = convert(stage, tolerance=0.05)
+        assert hybrid.plan.dome_mode == "hybrid" and "near-mirror" in hybrid.plan.reason
+        assert hybrid.plan.effects == ("diffuse", "shadow")  # the cube is unbound: diffuse grey
+        layer = Sdf.Layer.FindOrOpen(hybrid.output_path)
+        assert layer.GetAttributeAtPath(DOME + ".inputs:specular") is None  # the dome keeps specular
+        assert layer.GetAttributeAtPath(DOME + ".inputs:diffuse").default == 0
+
+        forced = convert(stage, output=str(tmp_path / "replace.usda"), dome_mode="replace", tolerance=0.05)
+        assert forced.plan.dome_mode == "replace" and forced.plan.reason == "--dome-mode replace"
+        assert any("near-mirror" in warning for warning in forced.warnings)
+        layer = Sdf.Layer.FindOrOpen(forced.output_path)
+        assert layer.GetAttributeAtPath(DOME + ".inputs:specular").default == 0
+
+    def test_smooth_glossy_goes_to_the_dome_rough_glossy_stays_with_the_lights(self, tmp_path):
+        (tmp_path / "a").mkdir()
+        (tmp_path / "b").mkdir()
+        smooth = convert(scene_stage(tmp_path / "a", material={"roughness": 0.4}), n=8)
+        rough = convert(scene_stage(tmp_path / "b", material={"roughness": 0.8}), n=8)
+        assert smooth.plan.dome_mode == "hybrid" and rough.plan.dome_mode == "replace"
+
+    def test_the_command_line_says_which_part_carries_what(self, tmp_path):
+        stage = scene_stage(tmp_path, material=CHROME, ground=True, camera=True)
+        process = run(stage, "--tolerance", "5%")
+        assert process.returncode == 0, process.stderr
+        out = process.stdout
+        assert "dome mode hybrid: near-mirror" in out
+        assert "the lights carry diffuse, shadows; the dome keeps specular, background" in out
+        assert "meets the tolerance 5%: diffuse" in out
+        process = run(stage, "--tolerance", "5%", "--dome-mode", "replace", "--json", "-o", tmp_path / "r.usda")
+        report = json.loads(process.stdout)
+        assert report["plan"]["domeMode"] == "replace" and report["plan"]["reason"] == "--dome-mode replace"
+
+
+class TestAutomaticN:
+    def test_monotone_in_the_tolerance_and_each_meets_it(self, tmp_path):
+        stage = scene_stage(tmp_path, material=CLAY, ground=True)
+        chosen = []
+        for tolerance in (0.01, 0.02, 0.05, 0.1, 0.3):
+            conversion = convert(stage, tolerance=tolerance, force=True)
+            budget = conversion.budget
+            assert budget["met"], budget
+            margin = budget["evaluatorError"]
+            assert all(error + margin[effect.split(" ")[0]] <= tolerance for effect, error in budget["errors"].items())
+            chosen.append(conversion.n)
+        assert chosen == sorted(chosen, reverse=True), chosen
+        assert chosen[0] > chosen[-1]
+
+    def test_the_chosen_rig_is_the_rig_of_that_n(self, tmp_path):
+        stage = scene_stage(tmp_path, material=CLAY, ground=True)
+        automatic = convert(stage, output=str(tmp_path / "auto.usda"), tolerance=0.02)
+        fixed = convert(stage, output=str(tmp_path / "fixed.usda"), n=automatic.n)
+        assert automatic.n in AUTO_LADDER and len(automatic.lights) == len(fixed.lights)
+        for a, b in zip(automatic.lights, fixed.lights):
+            assert np.array_equal(a.direction, b.direction) and np.array_equal(a.illuminance, b.illuminance)
+        # Every N tried before the chosen one misses the tolerance.
+        steps = automatic.budget["steps"]
+        assert [step["n"] for step in steps] == list(AUTO_LADDER[: len(steps)]) and steps[-1]["n"] == automatic.n
+        margin = automatic.budget["evaluatorError"]
+        for step in steps[:-1]:
+            assert max(error + margin[effect.split(" ")[0]] for effect, error in step["errors"].items()) > 0.02
+
+    def test_an_unreachable_tolerance_warns_and_keeps_the_best(self, tmp_path):
+        conversion = convert(scene_stage(tmp_path, material=CLAY, ground=True), tolerance=1e-6, max_n=8)
+        assert not conversion.budget["met"] and conversion.n <= 8
+        assert any("no N up to 8 meets the tolerance" in warning for warning in conversion.warnings)
+
+    def test_the_refined_cut_is_the_fresh_cut_at_every_n(self):
+        rng = np.random.default_rng(5)
+        sat = SummedAreaTable.from_energy(rng.gamma(0.3, size=(64, 128)))
+        cut = refinable_sampler(sat)
+        for n in AUTO_LADDER[:14]:
+            assert cut.regions(n) == median_cut_Debevec2005(sat, n)
+        with pytest.raises(ValueError, match="cannot go back"):
+            cut.regions(3)
+
+    @pytest.mark.parametrize("arguments, message", [
+        (("-n", "16", "--tolerance", "2%"), "cannot go with -n 16"),
+        (("--tolerance", "0"), "above 0 and below 100%"),
+        (("--tolerance", "lots"), "a fraction like 0.02"),
+        (("-n", "many"), "is not a whole number"),
+    ])
+    def test_bad_budget_options_are_one_line(self, tmp_path, arguments, message):
+        process = run(scene_stage(tmp_path, material=CLAY), *arguments)
+        assert process.returncode == 2 and message in process.stderr
+        assert len(process.stderr.strip().splitlines()) == 1 and not (tmp_path / "stage.lightcut.usda").exists()
+
+
+class TestProvenance:
+    def test_an_automatic_rig_records_its_rule_and_goes_stale_when_the_scene_changes(self, tmp_path):
+        stage = scene_stage(tmp_path, material=CLAY)
+        conversion = convert(stage, tolerance=0.05)
+        recorded = read_provenance(conversion.output_path)
+        assert recorded["nRule"] == "auto" and recorded["tolerance"] == 0.05
+        assert recorded["domeModeRule"] == "auto" and recorded["budget"] == "replace: diffuse"
+        assert check_rig(stage).up_to_date
+        assert check_rig(stage, n="auto", tolerance=0.05).up_to_date
+        assert not check_rig(stage, n="auto", tolerance=0.02).up_to_date
+        assert publish(stage).action == "unchanged"
+
+        # The ball becomes chrome: the rig was budgeted for another scene.
+        layer = Sdf.Layer.FindOrOpen(stage)
+        layer.GetAttributeAtPath("/World/Looks/Look/Surface.inputs:roughness").default = 0.02
+        layer.Save()
+        result = check_rig(stage)
+        assert not result.up_to_date and "the scene's effects changed" in result.reasons[0]
+        again = publish(stage)
+        assert again.action == "regenerated" and again.conversion.plan.dome_mode == "hybrid"
+        assert read_provenance(stage.replace(".usda", ".lightcut.usda"))["tolerance"] == 0.05  # kept
+
+    def test_a_fixed_rig_keeps_its_n_and_asked_mode(self, tmp_path):
+        stage = scene_stage(tmp_path, material=CLAY)
+        convert(stage, n=12, dome_mode="hybrid")
+        recorded = read_provenance(stage.replace(".usda", ".lightcut.usda"))
+        assert recorded["nRule"] == "fixed" and recorded["domeModeRule"] == "asked" and "budget" not in recorded
+        layer = Sdf.Layer.FindOrOpen(stage)
+        layer.GetAttributeAtPath("/World/Looks/Look/Surface.inputs:roughness").default = 0.02
+        layer.Save()
+        assert check_rig(stage).up_to_date  # nothing was chosen from the scene
+
+
+#: The scenes with materials and cameras (the other samples are a sphere on a ground).
+SCENES = ("turntable", "product_shot", "interior")
+
+
+@pytest.mark.parametrize("name", SAMPLE_NAMES)
+def test_every_golden_rig_meets_the_default_tolerance_on_the_evaluator(name):
+    """The evaluator at full resolution, reading the committed layer as a renderer does."""
+    stage = os.path.join(SAMPLES, name, "stage.usda")
+    rig = os.path.join(SAMPLES, name, "stage.lightcut.usda")
+    recorded = read_provenance(rig)
+    assert recorded["nRule"] == "auto" and recorded["tolerance"] == DEFAULT_TOLERANCE
+    mode, effects = recorded["budget"].split(": ")
+    names = [effect.split(" ")[0] for effect in effects.split(", ")]
+    glossy = [float(r) ** 2 for effect in effects.split(", ") if effect.startswith("glossy")
+              for r in effect.split(" ")[1].split(",")]
+    report = evaluate_rig(stage, rig, effects=names, glossy_alpha=glossy or None)
+    errors = [report["diffuse"]["relRMS"]] if "diffuse" in names else []
+    errors += [error["relRMS"] for error in report.get("glossy", {}).values()]
+    errors += [report["shadow"]["relRMS"]] if "shadow" in names else []
+    assert errors and max(errors) <= DEFAULT_TOLERANCE, (name, errors)
+    if name in SCENES:
+        assert mode == {"turntable": "replace", "product_shot": "hybrid", "interior": "replace"}[name]
