@@ -44,6 +44,7 @@ def _register_plugins() -> None:
 
 _register_plugins()
 
+from usdlightcut.budget import DEFAULT_TOLERANCE, plan_effects  # noqa: E402
 from usdlightcut.convert import DEFAULT_N, Conversion, CutResult, convert, cut_environment  # noqa: E402
 from usdlightcut.errors import BadInputError  # noqa: E402
 from usdlightcut.pipeline import CheckResult, PublishResult, check_rig, evaluate_rig, publish  # noqa: E402
@@ -61,6 +62,8 @@ __all__ = [
     "Conversion",
     "CutResult",
     "DEFAULT_N",
+    "DEFAULT_TOLERANCE",
+    "plan_effects",
     "DistantLight",
     "METHODS",
     "SAMPLING_METHODS",
