@@ -15,7 +15,11 @@ For each sample stage (``samples/*/stage.usda``), in one run:
     the effects the budget simulated: every error must be within the
     tolerance;
 -   and, for comparison, the conversion at ``-n 64`` (a common fixed choice)
-    on the same effects.
+    on the same effects;
+-   then (``--glossy``, on by default) the measurement behind
+    :data:`usdlightcut.budget.HYBRID_ROUGHNESS`: the glossy relRMS of fitted
+    rigs of 64 and 256 lights at GGX α = r² for r = 0.3 … 0.8, on the maps of
+    the samples.
 
 Seconds are of this machine (shared, 2 cores): compare them with each other.
 """
@@ -51,13 +55,44 @@ def _percent(errors: dict[str, float]) -> str:
     return ", ".join(f"{effect} {100 * error:.3g} %" for effect, error in errors.items()) or "—"
 
 
+ROUGHNESS = (0.3, 0.5, 0.6, 0.7, 0.8)
+
+
+def _glossy_table() -> str:
+    """Glossy relRMS of the default method's rigs at N = 64 and 256, per roughness r (α = r²)."""
+    from usdlightcut import cut_environment
+    from usdlightcut.convert import load_environment
+    from usdlightcut.evaluate import DomeReference
+    from usdlightcut.pipeline import world_up
+    from usdlightcut.stage import open_stage, read_dome
+
+    header = "| map | N | " + " | ".join(f"r = {r:g} (α = {r * r:.2f})" for r in ROUGHNESS) + " |"
+    rows = [header, "| --- | --- |" + " --- |" * len(ROUGHNESS)]
+    for name in ("courtyard", "studio", "sunset", "softbox_studio"):
+        source = read_dome(open_stage(os.path.join(SAMPLES, name, "stage.usda")), None)
+        environment = load_environment(source)
+        rgb, weights = environment.texture.rgb, environment.color_space[1]
+        reference = DomeReference(rgb, scale=source.radiance_scale, rotation=source.rotation,
+                                  luminance_weights=weights, up=world_up(source.up_axis), effects=("glossy",),
+                                  glossy_alpha=[round(r * r, 6) for r in ROUGHNESS])
+        for n in (64, 256):
+            lights = cut_environment(rgb, n, scale=source.radiance_scale, rotation=source.rotation,
+                                     luminance_weights=weights).lights
+            glossy = reference.evaluate(lights)["glossy"]
+            cells = [f"{100 * glossy[f'{round(r * r, 6):g}']['relRMS']:.2f} %" for r in ROUGHNESS]
+            rows.append(f"| {name} | {n} | " + " | ".join(cells) + " |")
+            print(rows[-1], flush=True)
+    return "\n".join(rows)
+
+
 def main(argv=None) -> int:
     from usdlightcut import convert
     from usdlightcut.budget import DEFAULT_TOLERANCE, parse_tolerance
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[1])
     parser.add_argument("--tolerance", type=parse_tolerance, default=DEFAULT_TOLERANCE)
-    parser.add_argument("--markdown", help="also write the table here")
+    parser.add_argument("--markdown", help="also write the tables here")
+    parser.add_argument("--no-glossy", dest="glossy", action="store_false", help="skip the glossy table")
     arguments = parser.parse_args(argv)
     rows = ["| sample | the scene uses | dome mode | N | errors at N (evaluator) | at N = 64 | seconds: total (truth / cut+fit / evaluation) |",
             "| --- | --- | --- | --- | --- | --- | --- |"]
@@ -83,6 +118,8 @@ def main(argv=None) -> int:
             print(f"    {plan.reason}; tried N = {' '.join(str(step['n']) for step in budget['steps'])}",
                   flush=True)
     table = "\n".join(rows)
+    if arguments.glossy:
+        table += "\n\n" + _glossy_table()
     print()
     print(table)
     if arguments.markdown:

@@ -10,9 +10,11 @@ import pytest
 from conftest import REPO
 
 PACKAGE = os.path.join(REPO, "usdlightcut")
-ALGORITHM = ["projection", "sampling", "lights.py", "refit.py", "methods.py", "rig.py", "evaluate.py", "budget.py"]
+ALGORITHM = ["projection", "sampling", "lights.py", "refit.py", "methods.py", "rig.py", "evaluate.py", "budget.py",
+             "profiles.py"]
 #: The pipeline and the command line tie both sides together.
-ORCHESTRATION = {"convert.py", "cli.py", "pipeline.py", "diff.py", "pyblish_plugins.py", "__init__.py", "__main__.py"}
+ORCHESTRATION = {"convert.py", "cli.py", "pipeline.py", "diff.py", "pyblish_plugins.py", "render_check.py",
+                 "__init__.py", "__main__.py"}
 
 
 def modules(entries):

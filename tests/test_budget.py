@@ -12,7 +12,7 @@ import pytest
 from pxr import Sdf, Usd, UsdGeom, UsdLux, UsdShade
 
 import usdlightcut.evaluate as evaluate
-from usdlightcut import convert
+from usdlightcut import BadInputError, convert
 from usdlightcut.budget import AUTO_LADDER, DEFAULT_TOLERANCE, plan_effects
 from usdlightcut.pipeline import check_rig, evaluate_rig, publish, read_provenance
 from usdlightcut.sampling import SummedAreaTable, median_cut_Debevec2005, refinable_sampler
@@ -242,6 +242,72 @@ class TestProvenance:
         assert check_rig(stage).up_to_date  # nothing was chosen from the scene
 
 
+class TestReviewFindings:
+    def test_a_rough_metal_is_carried_as_diffuse(self, tmp_path):
+        conversion = convert(scene_stage(tmp_path, material={"roughness": 0.95, "metallic": 1.0}), tolerance=0.05)
+        assert conversion.plan.effects == ("diffuse",) and conversion.n > 1
+
+    def test_the_threshold_reads_the_materials_own_roughness(self, tmp_path):
+        (tmp_path / "a").mkdir()
+        # 0.68 is reported as 0.7 (to 0.05) but is smoother than the threshold
+        conversion = convert(scene_stage(tmp_path / "a", material={"roughness": 0.68}), n=4)
+        assert conversion.plan.dome_mode == "hybrid"
+
+    @pytest.mark.parametrize("options, message", [
+        ({"n": None}, "-n must be a whole number"),
+        ({"n": float("nan")}, "-n must be a whole number"),
+        ({"n": 2.5}, "-n must be a whole number"),
+        ({"n": True}, "-n must be a whole number"),
+        ({"tolerance": [0.1]}, "--tolerance"),
+        ({"tolerance": float("nan")}, "--tolerance"),
+        ({"max_n": 2.7}, "--max-n must be a whole number"),
+        ({"max_n": float("inf")}, "--max-n must be a whole number"),
+        ({"max_n": 100000}, "--max-n must be at most 4096"),
+        ({"n": 8, "max_n": 16}, "--max-n bounds an automatic N"),
+    ])
+    def test_bad_budget_values_in_the_api(self, tmp_path, options, message):
+        stage = scene_stage(tmp_path, material=CLAY)
+        with pytest.raises(BadInputError, match=message):
+            convert(stage, **options)
+        assert not os.path.exists(stage.replace(".usda", ".lightcut.usda"))
+
+    def test_a_tolerance_in_percent_is_the_same_tolerance(self, tmp_path):
+        stage = scene_stage(tmp_path, material=CLAY)
+        convert(stage, tolerance="1.1%", n="auto")
+        assert read_provenance(stage.replace(".usda", ".lightcut.usda"))["tolerance"] == 0.011
+        assert check_rig(stage, n="auto", tolerance=0.011).up_to_date
+
+    def test_publish_keeps_an_automatic_rigs_tolerance_and_max_n(self, tmp_path):
+        stage = scene_stage(tmp_path, material=CLAY, ground=True)
+        assert publish(stage, tolerance=0.05, max_n=12).action == "created"
+        recorded = read_provenance(stage.replace(".usda", ".lightcut.usda"))
+        assert recorded["maxN"] == 12 and recorded["tolerance"] == 0.05
+        assert check_rig(stage, n="auto").up_to_date  # "auto" at the rig's own tolerance
+        assert publish(stage, n="auto").action == "unchanged"
+        assert publish(stage).action == "unchanged"
+
+    def test_a_missed_tolerance_is_recorded_and_strict_fails(self, tmp_path):
+        stage = scene_stage(tmp_path, material=CLAY, ground=True)
+        process = run(stage, "--tolerance", "0.1%", "--max-n", "4", "--strict")
+        assert process.returncode == 5 and "no N up to 4 meets the tolerance 0.1%" in process.stderr
+        recorded = read_provenance(stage.replace(".usda", ".lightcut.usda"))
+        assert recorded["toleranceMet"] is False and recorded["maxN"] == 4 and recorded["n"] <= 4
+        assert run(stage, "--tolerance", "50%", "--strict", "-q", "--force").returncode == 0
+
+    def test_variants_with_an_automatic_n_hold_the_chosen_rig(self, tmp_path):
+        stage = scene_stage(tmp_path, material=CLAY)
+        conversion = convert(stage, tolerance=0.05, variants=[64])
+        layer = Sdf.Layer.FindOrOpen(conversion.output_path)
+        selections = dict(layer.GetPrimAtPath("/World").variantSelections)
+        assert selections["lightcutLOD"] == f"n{conversion.n}"
+        names = layer.GetPrimAtPath("/World").variantSets["lightcutLOD"].variants.keys()
+        assert set(names) == {"n64", f"n{conversion.n}", "dome"}
+
+    def test_add_mode_says_the_budget_is_of_the_lights_alone(self, tmp_path):
+        conversion = convert(scene_stage(tmp_path, material=CLAY), dome_mode="add", tolerance=0.05)
+        assert "the budget measures the lights alone" in conversion.plan.reason
+
+
 #: The scenes with materials and cameras (the other samples are a sphere on a ground).
 SCENES = ("turntable", "product_shot", "interior")
 
@@ -252,15 +318,25 @@ def test_every_golden_rig_meets_the_default_tolerance_on_the_evaluator(name):
     stage = os.path.join(SAMPLES, name, "stage.usda")
     rig = os.path.join(SAMPLES, name, "stage.lightcut.usda")
     recorded = read_provenance(rig)
-    assert recorded["nRule"] == "auto" and recorded["tolerance"] == DEFAULT_TOLERANCE
-    mode, effects = recorded["budget"].split(": ")
-    names = [effect.split(" ")[0] for effect in effects.split(", ")]
-    glossy = [float(r) ** 2 for effect in effects.split(", ") if effect.startswith("glossy")
-              for r in effect.split(" ")[1].split(",")]
+    assert recorded["nRule"] == "auto" and recorded["tolerance"] == DEFAULT_TOLERANCE and recorded["toleranceMet"]
+    # What the scene asks for, written out here: a plan that dropped an effect would fail.
+    expected = {
+        "turntable": ("replace", ["diffuse", "shadow"], []),
+        "product_shot": ("hybrid", ["diffuse", "shadow"], []),
+        "interior": ("replace", ["diffuse", "glossy", "shadow"], [0.75 ** 2]),
+    }.get(name, ("replace", ["diffuse", "shadow"], []))  # a sphere on a ground, no materials
+    mode, names, glossy = expected
+    assert recorded["domeMode"] == mode
     report = evaluate_rig(stage, rig, effects=names, glossy_alpha=glossy or None)
-    errors = [report["diffuse"]["relRMS"]] if "diffuse" in names else []
+    errors = [report["diffuse"]["relRMS"], report["shadow"]["relRMS"]]
     errors += [error["relRMS"] for error in report.get("glossy", {}).values()]
-    errors += [report["shadow"]["relRMS"]] if "shadow" in names else []
-    assert errors and max(errors) <= DEFAULT_TOLERANCE, (name, errors)
-    if name in SCENES:
-        assert mode == {"turntable": "replace", "product_shot": "hybrid", "interior": "replace"}[name]
+    assert max(errors) <= DEFAULT_TOLERANCE, (name, errors)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", SAMPLE_NAMES)
+def test_automatic_n_is_monotone_in_the_tolerance_on_every_sample(name, tmp_path):
+    stage = os.path.join(SAMPLES, name, "stage.usda")
+    chosen = [convert(stage, output=str(tmp_path / f"{k}.usda"), tolerance=tolerance).n
+              for k, tolerance in enumerate((0.01, 0.02, 0.05))]
+    assert chosen == sorted(chosen, reverse=True), chosen

@@ -70,11 +70,34 @@ DEFAULT_TOLERANCE = 0.02
 HYBRID_ROUGHNESS = 0.7
 
 #: The N tried by ``-n auto``, in order: powers of two and the halves between.
-AUTO_LADDER = (1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512, 768, 1024)
+AUTO_LADDER = (1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512, 768, 1024,
+               1536, 2048, 3072, 4096)
+
+#: ``--max-n``: the default, and the most it may be (each N tried is fitted).
+DEFAULT_MAX_N = 1024
+MAX_AUTO_N = 4096
 
 #: Roughness below which a specular lobe is a near-mirror (as in
 #: :mod:`usdlightcut.scene`, restated here to stay free of USD).
 NEAR_MIRROR = 0.1
+
+
+def normalised_tolerance(value) -> float:
+    """
+    A tolerance as recorded and compared: a fraction in (0, 1) rounded to 9
+    significant digits (so that ``1.1%`` and ``0.011`` are one tolerance);
+    a string as :func:`parse_tolerance` reads it.
+
+    Examples
+    --------
+    >>> normalised_tolerance("1.1%") == normalised_tolerance(0.011) == 0.011
+    True
+    """
+    if isinstance(value, str):
+        return parse_tolerance(value)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0.0 < float(value) < 1.0:
+        raise ValueError(f"the tolerance must be above 0 and below 100%, got {value!r}")
+    return float(f"{float(value):.9g}")
 
 
 def parse_tolerance(text: str) -> float:
@@ -95,9 +118,9 @@ def parse_tolerance(text: str) -> float:
         value = float(stripped[:-1]) / 100.0 if stripped.endswith("%") else float(stripped)
     except ValueError:
         raise ValueError(f"the tolerance is a fraction like 0.02 or a percentage like 2%, got {text!r}") from None
-    if not 0.0 < value < 1.0:
+    if not 0.0 < value < 1.0:  # NaN fails too
         raise ValueError(f"the tolerance must be above 0 and below 100%, got {text!r}")
-    return value
+    return float(f"{value:.9g}")
 
 
 @dataclass(frozen=True)
@@ -159,20 +182,27 @@ def plan_effects(scene, dome_mode: str | None = None) -> Plan:
                   if dome_mode is None else f"--dome-mode {dome_mode}")
         return Plan(mode, reason, ("diffuse", "shadow"), (),
                     ("diffuse", "shadows"), _dome_keeps(mode, background=False), _mode_warnings(mode, False))
-    smooth = [r for r in scene.glossy_roughness if r < HYBRID_ROUGHNESS]
-    rough = [r for r in scene.glossy_roughness if r >= HYBRID_ROUGHNESS]
+    # The threshold on the materials' own roughness, not the rounded one of the report.
+    looks = [look for look in scene.surfaces if getattr(look, "kind", None) == "glossy"]
+    raw = [look.roughness for look in looks] if looks else list(scene.glossy_roughness)
+    smooth_found = sorted({r for r in raw if r < HYBRID_ROUGHNESS})
+    smooth = sorted({round(round(r / 0.05) * 0.05, 2) for r in smooth_found})
+    rough = sorted({round(round(r / 0.05) * 0.05, 2) for r in raw if r >= HYBRID_ROUGHNESS})
     if dome_mode is None:
-        if scene.near_mirror or smooth:
+        if scene.near_mirror or smooth_found:
             mode = "hybrid"
-            found = (["near-mirror"] if scene.near_mirror else []) + [f"glossy {r:g}" for r in smooth]
-            reason = (f"{', '.join(found)} (roughness < {HYBRID_ROUGHNESS:g}): distant lights cannot make "
-                      "those reflections, so the dome keeps the specular light")
+            found = ([f"near-mirror (roughness < {NEAR_MIRROR:g})"] if scene.near_mirror else []) + (
+                [f"glossy {','.join(f'{r:g}' for r in smooth)} (< {HYBRID_ROUGHNESS:g})"] if smooth_found else [])
+            reason = (f"{', '.join(found)}: distant lights cannot make those reflections, so the dome keeps "
+                      "the specular light")
         else:
             mode = "replace"
             reason = ("nothing smoother than roughness " f"{HYBRID_ROUGHNESS:g}: the lights carry all of it"
                       if scene.glossy_roughness else "no glossy surface: the lights carry all of it")
     else:
         mode, reason = dome_mode, f"--dome-mode {dome_mode}"
+        if mode == "add":
+            reason += ": the budget measures the lights alone; the dome's light is added to theirs"
     effects: list[str] = []
     carry: list[str] = []
     glossy: tuple[float, ...] = ()
@@ -264,10 +294,9 @@ def smallest_n(
     Returns
     -------
     tuple
-        ``(chosen, steps, met)``: the chosen step (the last of the ladder,
-        the one of the smallest bound, when none meets the tolerance:
-        ``met`` False),
-        every step tried.
+        ``(chosen, steps, met)``: the chosen step (when none meets the
+        tolerance, ``met`` False, the one of the smallest bound), and every
+        step tried.
 
     Examples
     --------

@@ -2,7 +2,8 @@
 ``usdlightcut STAGE``: the command line, a thin layer over :func:`usdlightcut.convert`.
 
 Exit codes: 0 success, 1 internal error, 2 bad input (one line on stderr;
-nothing is written); ``check``: 3 stale or missing; ``diff``: 1 beyond
+nothing is written), 5 with ``--strict`` when ``-n auto`` misses its
+tolerance (the best rig is written); ``check``: 3 stale or missing; ``diff``: 1 beyond
 tolerance, 4 internal error; ``evaluate``: as the conversion. ``USDLIGHTCUT_DEBUG=1`` adds the traceback of an internal error.
 """
 
@@ -21,11 +22,15 @@ from usdlightcut.errors import EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_OK, BadInputE
 from usdlightcut.progress import Progress
 from usdlightcut.texture import BAD_TEXEL_POLICIES
 from usdlightcut.methods import DEFAULT_METHOD, METHODS
+from usdlightcut.profiles import DEFAULT_PROFILE, PROFILES
 from usdlightcut.version import __version__
 from usdlightcut.writers.maxscript import DEFAULT_RADIUS
 from usdlightcut.writers.preview import DEFAULT_WIDTH
 
 __all__ = ["main", "build_parser"]
+
+#: ``usdlightcut STAGE --strict``: the rig was written, but misses its tolerance.
+EXIT_TOLERANCE_MISSED = 5
 
 #: ``usdlightcut diff``: the rigs differ beyond tolerance; a bug there.
 EXIT_DIFFERENT = 1
@@ -167,8 +172,11 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--tolerance", type=_tolerance, metavar="TOL",
                         help=f"with -n auto: the largest relRMS error on each effect simulated, as 2%% or 0.02 "
                         f"(default {100 * DEFAULT_TOLERANCE:g}%%)")
-    parser.add_argument("--max-n", type=_positive_int, default=1024, metavar="N",
-                        help="with -n auto: the largest N tried (default 1024)")
+    parser.add_argument("--max-n", type=_positive_int, metavar="N",
+                        help="with -n auto: the largest N tried (default 1024, at most 4096)")
+    parser.add_argument("--strict", action="store_true",
+                        help=f"with -n auto: exit {EXIT_TOLERANCE_MISSED} when no N up to --max-n meets the "
+                        "tolerance (the best rig is still written)")
     parser.add_argument("-o", "--output", metavar="OUT",
                         help="rig layer to write (default: STAGE with .lightcut.usda)")
     parser.add_argument("--dome", metavar="PATH", help="prim path of the dome, if the stage has several")
@@ -209,6 +217,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--method", choices=list(METHODS), default=DEFAULT_METHOD,
                         help=f"how the lights are made (default {DEFAULT_METHOD}; "
                         "debevec2005 is the plain median cut)")
+    parser.add_argument("--profile", choices=list(PROFILES), default=DEFAULT_PROFILE,
+                        help="author the lights for this renderer's reading of UsdLux: usd (default, the spec) "
+                        "or blender (its importer reads sun energy = 4 x intensity, angle x 2, and drops the "
+                        "dome's exposure)")
     parser.add_argument("--force", action="store_true",
                         help="replace output files that usdlightcut did not write")
     parser.add_argument("--report", nargs="?", const="scene", type=_effects, metavar="EFFECTS",
@@ -292,6 +304,7 @@ def _check_parser() -> argparse.ArgumentParser:
                         help="also require a rig that leaves the dome lighting (--dome-mode add)")
     parser.add_argument("--dome-mode", choices=("replace", "hybrid", "add", "deactivate"),
                         help="also require this dome mode")
+    parser.add_argument("--profile", choices=list(PROFILES), help="also require this renderer profile")
     parser.add_argument("--json", action="store_true", help="print a JSON report on stdout")
     return parser
 
@@ -338,7 +351,8 @@ def _check(argv: list[str]) -> int:
     def work() -> int:
         result = check_rig(arguments.stage, arguments.rig, dome=arguments.dome, n=arguments.n,
                            method=arguments.method, angle=arguments.angle, keep_dome=arguments.keep_dome,
-                           dome_mode=arguments.dome_mode, tolerance=arguments.tolerance)
+                           dome_mode=arguments.dome_mode, tolerance=arguments.tolerance,
+                           profile=arguments.profile)
         if arguments.json:
             _print(json.dumps({"rig": result.rig_path, "dome": result.dome_path, "upToDate": result.up_to_date,
                                "reasons": result.reasons}, indent=2, sort_keys=True))
@@ -404,6 +418,7 @@ def _convert(argv: list[str]) -> int:
             variants=arguments.variants,
             colorspace=arguments.colorspace,
             time=arguments.time,
+            profile=arguments.profile,
             progress=Progress(enabled=False if arguments.quiet or arguments.json else None),
         )
         report = conversion.report()
@@ -418,7 +433,7 @@ def _convert(argv: list[str]) -> int:
             report["evaluation"] = evaluate_rig(
                 arguments.stage, conversion.output_path, dome=conversion.dome_path,
                 effects=plan.effects if scene else arguments.report,
-                glossy_alpha=(plan.glossy_alpha or None) if scene else None,
+                glossy_alpha=(plan.glossy_alpha or None) if scene else None, profile=arguments.profile,
                 bad_texels=arguments.bad_texels, colorspace=arguments.colorspace, time=arguments.time,
             )
             report["timings"]["evaluation"] = round(perf_counter() - start, 6)
@@ -431,6 +446,8 @@ def _convert(argv: list[str]) -> int:
             _print(_summary(report))
             if arguments.report:
                 _print(_evaluation_summary(report["evaluation"]))
+        if arguments.strict and report["budget"] and not report["budget"]["met"]:
+            return EXIT_TOLERANCE_MISSED
         return EXIT_OK
 
     return _guarded(work)
@@ -451,6 +468,8 @@ def _evaluate_parser() -> argparse.ArgumentParser:
     parser.add_argument("--colorspace", metavar="NAME", help="the texture's colour space, as the rig was made")
     parser.add_argument("--bad-texels", choices=BAD_TEXEL_POLICIES, default="zero",
                         help="NaN, inf and negative texels, as the rig was made (default zero)")
+    parser.add_argument("--profile", choices=list(PROFILES), default=DEFAULT_PROFILE,
+                        help="read the rig and the dome as this renderer does (default usd, the spec)")
     parser.add_argument("--json", action="store_true", help="print a JSON report on stdout")
     return parser
 
@@ -462,15 +481,69 @@ def _evaluate(argv: list[str]) -> int:
 
     def work() -> int:
         report = evaluate_rig(arguments.stage, arguments.rig, dome=arguments.dome, effects=arguments.effects,
-                              time=arguments.time, colorspace=arguments.colorspace, bad_texels=arguments.bad_texels)
+                              time=arguments.time, colorspace=arguments.colorspace, bad_texels=arguments.bad_texels,
+                              profile=arguments.profile)
         _print(_json(report) if arguments.json else _evaluation_summary(report))
         return EXIT_OK
 
     return _guarded(work)
 
 
+def _render_check_parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="usdlightcut render-check",
+        description="Render the stage lit by its dome and lit by the rig with Mitsuba 3 (the render extra) "
+        "and compare the images. Exit 0, or 2 bad input (Mitsuba missing included).",
+    )
+    parser.add_argument("stage", help="the source stage with the dome and some geometry")
+    parser.add_argument("rig", nargs="?", help="the rig layer (default: STAGE with .lightcut.usda)")
+    parser.add_argument("--dome", metavar="PATH", help="prim path of the dome")
+    parser.add_argument("--resolution", type=_positive_int, default=64, metavar="PX", help="image size (default 64)")
+    parser.add_argument("--spp", type=_positive_int, default=2048, metavar="S",
+                        help="samples per pixel of each image (default 2048)")
+    parser.add_argument("--profile", choices=list(PROFILES), default=DEFAULT_PROFILE,
+                        help="read the rig and the dome as this renderer does (default usd)")
+    parser.add_argument("--image", metavar="OUT.png", help="also write dome | rig | difference x 10 (needs Pillow)")
+    parser.add_argument("--json", action="store_true", help="print a JSON report on stdout")
+    return parser
+
+
+def _render_summary(report: dict) -> str:
+    lines = [
+        f"{report['resolution']}x{report['resolution']} px, {report['spp']} spp each; {report['lights']} lights "
+        f"({report['emitters']} directional emitters), {report['pixels']} pixels of geometry",
+        f"rig vs dome: relRMSE {_percent(report['relRMSE'])} (noise floor {_percent(report['noiseFloor'])}, "
+        f"without it {_percent(report['relRMSEWithoutNoise'])}), mean ratio {report['meanRatio']:.4f}",
+    ]
+    ground = report.get("ground")
+    if ground:
+        lines.append(f"ground alone: relRMSE {_percent(ground['relRMSE'])} (noise floor {_percent(ground['noiseFloor'])}, "
+                     f"without it {_percent(ground['relRMSEWithoutNoise'])})")
+    if report.get("evaluatorAtGroundPixels") is not None:
+        lines.append(f"our evaluator's shadow case at those ground points: {_percent(report['evaluatorAtGroundPixels'])}")
+    if report.get("skipped"):
+        lines.append("not drawn: " + ", ".join(report["skipped"]))
+    seconds = ", ".join(f"{key} {value:.1f} s" for key, value in report["seconds"].items())
+    lines.append(f"time: {seconds}")
+    return "\n".join(lines)
+
+
+def _render_check(argv: list[str]) -> int:
+    from usdlightcut.render_check import render_check
+
+    arguments = _render_check_parser().parse_args(argv)
+
+    def work() -> int:
+        report = render_check(arguments.stage, arguments.rig, dome=arguments.dome, resolution=arguments.resolution,
+                              spp=arguments.spp, profile=arguments.profile, images=arguments.image)
+        _print(_json(report) if arguments.json else _render_summary(report))
+        return EXIT_OK
+
+    return _guarded(work)
+
+
 #: ``usdlightcut COMMAND …``; anything else is a stage to convert.
-SUBCOMMANDS = {"check": _check, "diff": _diff, "evaluate": _evaluate}
+SUBCOMMANDS = {"check": _check, "diff": _diff, "evaluate": _evaluate, "render-check": _render_check}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -317,6 +317,54 @@ def _animation(rgb, result: CutResult, source, weights) -> dict | None:
                          "temperature": source.color_temperature}}
 
 
+def _profile_dome_factor(profile, source) -> np.ndarray:
+    """Per channel: the dome's light as ``profile``'s renderer shows it, over the spec's."""
+    from usdlightcut.stage import blackbody_rgb
+
+    spec = np.asarray(source.radiance_scale, np.float64)
+    shown = profile.dome_scale(source.intensity, source.exposure, source.color,
+                               None if source.color_temperature is None else blackbody_rgb(source.color_temperature))
+    return np.where(spec > 0, shown / np.where(spec > 0, spec, 1.0), 0.0)
+
+
+def _as_read_by(profile, lights: list[DistantLight], source) -> list[DistantLight]:
+    """
+    The lights to author so that ``profile``'s renderer reads each with its
+    E⊥ and angle, matched to the dome as that renderer shows it.
+    """
+    from dataclasses import replace
+
+    if profile.name == "usd":
+        return list(lights)
+    factor = _profile_dome_factor(profile, source)
+    authored = []
+    for light in lights:
+        illuminance, angle = profile.authored(light.illuminance * factor, light.angle)
+        authored.append(replace(light, illuminance=illuminance, angle=angle))
+    return authored
+
+
+def _animation_for(profile, animation: dict | None) -> dict | None:
+    """Animated emission as ``profile``'s renderer reads it: light scale, and the dome inputs it ignores."""
+    if animation is None or profile.name == "usd":
+        return animation
+    ignored = set()
+    if not profile.dome_exposure:
+        ignored.add("inputs:exposure")
+    if not profile.dome_temperature:
+        ignored |= {"inputs:colorTemperature", "inputs:enableColorTemperature"}
+    emission = dict(animation["emission"])
+    if not profile.dome_exposure:
+        emission["exposure"] = 0.0
+    if not profile.dome_temperature:
+        emission["temperature"] = None
+    return {
+        "inputs": [(name, samples) for name, samples in animation["inputs"] if name not in ignored],
+        "sums": {region: np.asarray(sums, np.float64) / profile.light_scale for region, sums in animation["sums"].items()},
+        "emission": emission,
+    }
+
+
 def _in_package(dome) -> bool:
     """A texture inside a package (``scene.usdz[sky.exr]``), read through the asset resolver."""
     return dome.texture_path.endswith("]") and not os.path.exists(dome.texture_path)
@@ -451,24 +499,34 @@ def load_environment(source, *, bad_texels: str = "zero", colorspace: str | None
     return Environment(texture, digest, layout, layout_reason, color_space, timings)
 
 
-def _checked_budget(n, tolerance, max_n) -> tuple[int | str, float | None]:
-    """``n`` (a count or ``"auto"``) and the tolerance, checked."""
-    from usdlightcut.budget import DEFAULT_TOLERANCE
+def _whole(value, what: str, largest: int | None = None) -> int:
+    """A whole number >= 1 (not a bool, not a float with a fraction), or BadInputError."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer, float, np.floating)) or not (
+            np.isfinite(value) and float(value) == int(value) and value >= 1):
+        raise BadInputError(f"{what} must be a whole number >= 1, got {value!r}")
+    if largest is not None and value > largest:
+        raise BadInputError(f"{what} must be at most {largest}, got {value!r}")
+    return int(value)
 
-    if isinstance(n, str) and n != "auto":
-        raise BadInputError(f"-n is a number of lights or 'auto', not {n!r}")
+
+def _checked_budget(n, tolerance, max_n) -> tuple[int | str, float | None, int | None]:
+    """``n`` (a count or ``"auto"``), the tolerance and the largest N, checked."""
+    from usdlightcut.budget import DEFAULT_TOLERANCE, MAX_AUTO_N, normalised_tolerance
+
     if n == "auto":
-        tolerance = DEFAULT_TOLERANCE if tolerance is None else tolerance
-        if not 0.0 < float(tolerance) < 1.0:
-            raise BadInputError(f"--tolerance must be above 0 and below 1 (100%), got {tolerance}")
-        if not int(max_n) >= 1:
-            raise BadInputError(f"--max-n must be at least 1, got {max_n}")
-        return n, float(tolerance)
+        try:
+            tolerance = normalised_tolerance(DEFAULT_TOLERANCE if tolerance is None else tolerance)
+        except ValueError as error:
+            raise BadInputError(f"--tolerance: {error}") from None
+        return n, tolerance, _whole(max_n, "--max-n", MAX_AUTO_N)
+    if isinstance(n, str):
+        raise BadInputError(f"-n is a number of lights or 'auto', not {n!r}")
+    n = _whole(n, "-n")
     if tolerance is not None:
         raise BadInputError(f"--tolerance sets an automatic N; it cannot go with -n {n}")
-    if int(n) < 1:
-        raise BadInputError(f"-n must be at least 1, got {n}")
-    return int(n), None
+    if max_n is not None:
+        raise BadInputError(f"--max-n bounds an automatic N; it cannot go with -n {n}")
+    return n, None, None
 
 
 #: The budget's diffuse and glossy truths have a quarter of the evaluator's
@@ -503,10 +561,10 @@ def _auto_cut(environment, source, plan, *, tolerance, max_n, method, angle, tab
                 blocks=BUDGET_BLOCKS,
             )
         timings["dome truth"] = perf_counter() - start
-    # A truth made of single texels is the texture itself: nothing to add.
+    # The truth's block size is an angle (a fixed count of blocks), the same
+    # on a 1K map as on a 16K one: so is its error, added to every effect's.
     margins = {} if reference is None else {
-        effect: value["quarterBlocksChange"] if value["texelsPerBlock"] > 1 else 0.0
-        for effect, value in reference.aggregation.items()}
+        effect: value["quarterBlocksChange"] for effect, value in reference.aggregation.items()}
     ladder = tuple(count for count in AUTO_LADDER if count < max_n) + (int(max_n),)
     sampler = refinable_sampler(table, method_named(method).sampler)
     evaluation = [0.0]
@@ -546,7 +604,7 @@ def convert(
     *,
     n: int | str = "auto",
     tolerance: float | None = None,
-    max_n: int = 1024,
+    max_n: int | None = None,
     output: str | None = None,
     dome: str | None = None,
     angle: float | None = None,
@@ -566,6 +624,7 @@ def convert(
     variants: list[int] | None = None,
     colorspace: str | None = None,
     time: float | None = None,
+    profile: str = "usd",
     progress: Progress | None = None,
 ) -> Conversion:
     """
@@ -584,7 +643,9 @@ def convert(
         With ``n="auto"``: the largest relRMS error allowed on each effect
         simulated (default :data:`usdlightcut.budget.DEFAULT_TOLERANCE`).
     max_n
-        With ``n="auto"``: the largest N tried.
+        With ``n="auto"``: the largest N tried (default
+        :data:`usdlightcut.budget.DEFAULT_MAX_N`, at most
+        :data:`usdlightcut.budget.MAX_AUTO_N`).
     output
         The rig layer's path; default ``<stage>.lightcut.usda`` beside the
         stage. ``.usdc`` writes a crate file.
@@ -630,6 +691,9 @@ def convert(
         What to do with NaN, ±inf and negative texels:
         ``"zero"`` (default), ``"clamp"`` or ``"error"`` (see
         :mod:`usdlightcut.texture`).
+    profile
+        How the rig layer's lights are authored: ``"usd"`` (the UsdLux
+        spec) or a renderer's reading of it (:mod:`usdlightcut.profiles`).
     progress
         Where long steps report (silent by default).
 
@@ -649,7 +713,17 @@ def convert(
         method=method, radius=radius, multiplier=multiplier, steps=steps, preview=preview,
         dome_mode=dome_mode, keep_dome=keep_dome, variants=variants,
     )
-    n, tolerance = _checked_budget(n, tolerance, max_n)
+    if n == "auto" and max_n is None:
+        from usdlightcut.budget import DEFAULT_MAX_N
+
+        max_n = DEFAULT_MAX_N
+    n, tolerance, max_n = _checked_budget(n, tolerance, max_n)
+    from usdlightcut.profiles import profile_named
+
+    try:
+        renderer = profile_named(profile)
+    except ValueError as error:
+        raise BadInputError(str(error)) from None
     progress = progress or Progress(enabled=False)
     timings: dict[str, float] = {}
     output = output or default_output_path(stage_path)
@@ -724,12 +798,15 @@ def convert(
         )
         timings.update(budget_timings)
         n = budget["n"]
+        if variants and n not in variants:  # the chosen rig is one of the levels, and selected
+            variants = variants + [n]
         if not budget["met"]:
             worst = ", ".join(f"{effect} {100 * error:.3g}%" for effect, error in budget["errors"].items())
-            warnings.append(
-                f"no N up to {max_n} meets the tolerance {100 * tolerance:g}%: the best, N={n}, has {worst}; "
-                "allow more (--tolerance, --max-n) or give the dome what lights do badly (--dome-mode hybrid)"
-            )
+            hint = "allow more (--tolerance, --max-n)"
+            if plan.dome_mode != "hybrid" and any(effect.startswith("glossy") for effect in budget["errors"]):
+                hint += " or give the dome the glossy light (--dome-mode hybrid)"
+            warnings.append(f"no N up to {max_n} meets the tolerance {100 * tolerance:g}%: the best, N={n}, "
+                            f"has {worst}; {hint}")
     else:
         with progress.step(f"cutting into {n} regions"):
             result = cut_environment(
@@ -761,11 +838,12 @@ def convert(
             stage, stage_path, source, texture, result, table,
             n=n, method=method, angle=angle, dome_mode=dome_mode, variants=variants,
             budget_record={"nRule": "fixed" if budget is None else "auto", "domeModeRule": dome_mode_rule,
-                           **({} if budget is None else {"tolerance": float(tolerance)}),
+                           **({} if budget is None else {"tolerance": float(tolerance), "maxN": int(max_n),
+                                                         "toleranceMet": bool(budget["met"])}),
                            **({"budget": plan.signature()} if budget is not None or dome_mode_rule == "auto"
                               else {})},
             bad_texels=bad_texels, digest=digest, color_space=(space, weights, space_source),
-            animation=_animation(texture.rgb, result, source, weights),
+            animation=_animation(texture.rgb, result, source, weights), profile=renderer,
             output=output, wrapper=wrapper, maxscript=maxscript, radius=radius,
             multiplier=multiplier, json_path=json_path, preview=preview,
             preview_width=preview_width, steps=steps,
@@ -800,7 +878,7 @@ def convert(
 
 def _write_outputs(
     stage, stage_path, source, texture, result, table, *, n, method, angle, dome_mode, variants, budget_record,
-    bad_texels, digest, color_space, animation,
+    bad_texels, digest, color_space, animation, profile,
     output, wrapper, maxscript, radius, multiplier, json_path, preview, preview_width, steps,
 ) -> None:
     """Every output of :func:`convert`, each written whole or not at all."""
@@ -835,6 +913,7 @@ def _write_outputs(
             "animatedSamples": len(source.animated_times),
             "badTexels": bad_texels,
             "domeMode": dome_mode,
+            "profile": profile.name,
             **budget_record,
         }
 
@@ -861,13 +940,13 @@ def _write_outputs(
                 texture.rgb, count, scale=source.radiance_scale, rotation=source.rotation,
                 method=method, angle=angle, table=table, luminance_weights=color_space[1],
             )
-            lod[f"n{count}"] = (cut.lights, provenance(count, cut))
+            lod[f"n{count}"] = (_as_read_by(profile, cut.lights, source), provenance(count, cut))
     layer = build_rig_layer(
         source.path,
-        result.lights,
+        _as_read_by(profile, result.lights, source),
         parent_to_world=source.parent_to_world,
         dome_mode=dome_mode,
-        animation=animation,
+        animation=_animation_for(profile, animation),
         timing={key: stage.GetRootLayer().pseudoRoot.GetInfo(key)
                 for key in ("timeCodesPerSecond", "framesPerSecond")
                 if stage.GetRootLayer().pseudoRoot.HasInfo(key)},

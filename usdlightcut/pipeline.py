@@ -15,8 +15,8 @@ The pipeline: is a rig up to date, and publishing it only when it is not
 What "up to date" means: the texture's bytes (SHA-256), every other dome
 input the conversion reads (type, layout, intensity, exposure, colour,
 rotation, parent transform, up axis — one hash), the parameters asked for
-(N, method, angle rule, dome mode; a parameter not asked for keeps the
-rig's), and the tool version: a rig made by another *major.minor* version
+(N, method, angle rule, dome mode, renderer profile; a parameter not asked
+for keeps the rig's), and the tool version: a rig made by another *major.minor* version
 is stale, a patch release is not (patch releases do not change output).
 """
 
@@ -81,15 +81,16 @@ def _version_key(version: str) -> tuple[str, ...]:
     return tuple(version.split(".")[:2])
 
 
-def _requested(n, method, angle, dome_mode, variants, bad_texels, tolerance=None) -> dict:
+def _requested(n, method, angle, dome_mode, variants, bad_texels, tolerance=None, profile=None) -> dict:
     """The parameters a caller asked for, as a rig records them (None: not asked)."""
-    from usdlightcut.budget import DEFAULT_TOLERANCE
+    from usdlightcut.budget import normalised_tolerance
     from usdlightcut.convert import ANGLE_RULE, angle_rule
 
     requested = {}
     if n == "auto" or (n is None and tolerance is not None):
-        requested["nRule"] = "auto"
-        requested["tolerance"] = float(DEFAULT_TOLERANCE if tolerance is None else tolerance)
+        requested["nRule"] = "auto"  # at the rig's own tolerance unless one is given
+        if tolerance is not None:
+            requested["tolerance"] = normalised_tolerance(tolerance)
     elif n is not None:
         requested["n"] = int(n)
     if method is not None:
@@ -102,6 +103,8 @@ def _requested(n, method, angle, dome_mode, variants, bad_texels, tolerance=None
         requested["variants"] = ",".join(str(int(v)) for v in dict.fromkeys(variants))
     if bad_texels is not None:
         requested["badTexels"] = bad_texels
+    if profile is not None:
+        requested["profile"] = profile
     return requested
 
 
@@ -121,7 +124,7 @@ def read_provenance(rig_path: str) -> dict | None:
 
 #: Recorded values of rigs from before a parameter was recorded.
 _DEFAULTS = {"variants": "", "badTexels": "zero", "domeMode": "replace", "angleRule": "spread",
-             "nRule": "fixed", "domeModeRule": "asked"}
+             "nRule": "fixed", "domeModeRule": "asked", "profile": "usd"}
 
 
 def _differences(recorded: dict, current: dict) -> list[str]:
@@ -150,7 +153,8 @@ def _budget_changes(stage, source, recorded: dict, requested: dict) -> list[str]
     """
     Why a rig whose N or dome mode came from the scene (``-n auto``, no
     ``--dome-mode``) no longer fits it: the plan it was budgeted for changed
-    (a glossy material added, a camera, an occluder).
+    (a glossy material added, an occluder; a camera alone changes nothing:
+    the dome keeps the background in every mode but ``deactivate``).
     """
     from pxr import Tf
 
@@ -203,6 +207,7 @@ def check_rig(
     variants: list[int] | None = None,
     bad_texels: str | None = None,
     tolerance: float | None = None,
+    profile: str | None = None,
 ) -> CheckResult:
     """
     Is the rig at ``rig_path`` (default ``<stage>.lightcut.usda``) up to date
@@ -235,7 +240,7 @@ def check_rig(
     current = _provenance_now(source)
     if keep_dome is not None and dome_mode is None:
         dome_mode = "add" if keep_dome else "replace"
-    current["requested"] = _requested(n, method, angle, dome_mode, variants, bad_texels, tolerance)
+    current["requested"] = _requested(n, method, angle, dome_mode, variants, bad_texels, tolerance, profile)
     result = CheckResult(stage_path=stage_path, rig_path=rig_path, dome_path=source.path)
     if recorded is None:
         result.reasons.append(f"no rig at {rig_path}")
@@ -303,6 +308,7 @@ def publish(
     variants: list[int] | None = None,
     bad_texels: str | None = None,
     tolerance: float | None = None,
+    profile: str | None = None,
     **options,
 ) -> PublishResult:
     """
@@ -314,7 +320,8 @@ def publish(
     Parameters not given keep the existing rig's (or the defaults for a new
     rig): N (an automatic N stays automatic, at its tolerance), method,
     angle rule (``angle="spread"`` returns to it), dome mode (one chosen
-    from the scene is chosen again), LOD variants, bad-texel rule. ``options`` go to
+    from the scene is chosen again), renderer profile, LOD variants,
+    bad-texel rule. ``options`` go to
     :func:`usdlightcut.convert`. Safe with several publishers at once: the
     conversion runs under a lock, after checking again.
     """
@@ -327,7 +334,7 @@ def publish(
     if keep_dome is not None and dome_mode is None:
         dome_mode = "add" if keep_dome else "replace"
     arguments = dict(dome=dome, n=n, method=method, angle=angle, dome_mode=dome_mode,
-                     variants=variants, bad_texels=bad_texels, tolerance=tolerance)
+                     variants=variants, bad_texels=bad_texels, tolerance=tolerance, profile=profile)
     missing = [options[key] for key in _EXTRA_OUTPUTS if options.get(key) and not os.path.exists(options[key])]
 
     def needed():
@@ -354,8 +361,10 @@ def publish(
         if n is None:
             automatic = not recorded or recorded.get("nRule") == "auto" or tolerance is not None
             n = "auto" if automatic else int(recorded["n"])
-        if n == "auto" and tolerance is None and recorded.get("nRule") == "auto":
-            tolerance = float(recorded.get("tolerance"))
+        max_n = options.pop("max_n", None)
+        if n == "auto" and recorded.get("nRule") == "auto":
+            tolerance = float(recorded["tolerance"]) if tolerance is None else tolerance
+            max_n = int(recorded.get("maxN", 1024)) if max_n is None else max_n
         if dome_mode is None and recorded and recorded.get("domeModeRule", "asked") == "asked":
             dome_mode = recorded.get("domeMode", "replace")
         conversion = convert(
@@ -364,9 +373,11 @@ def publish(
             dome=again.dome_path,
             n=n,
             tolerance=tolerance if n == "auto" else None,
+            max_n=max_n if n == "auto" else None,
             method=method or recorded.get("method") or DEFAULT_METHOD,
             angle=angle,
             dome_mode=dome_mode,
+            profile=profile or recorded.get("profile", "usd"),
             variants=variants,
             bad_texels=bad_texels or recorded.get("badTexels", "zero"),
             colorspace=options.pop("colorspace", None)
@@ -466,13 +477,15 @@ def world_up(up_axis: str):
     return np.array([0.0, 0.0, 1.0]) if up_axis == "Z" else np.array([0.0, 1.0, 0.0])
 
 
-def _rendered_lights(stage, scope, time) -> tuple[list, list]:
+def _rendered_lights(stage, scope, time, profile=None) -> tuple[list, list]:
     """
     The DistantLights under ``scope`` as a renderer reads them (active,
     visible): E⊥ = intensity·2^exposure·colour (·blackbody), times
     π·sin²(angle/2) where ``normalize`` is off (then intensity is radiance);
     direction = the prim's +Z in the world. Returns ``(diffuse, specular)``:
     the lights with their ``inputs:diffuse`` and ``inputs:specular`` factors.
+    ``profile`` (:mod:`usdlightcut.profiles`): read as that renderer reads
+    them (its E⊥ and angle factors).
     """
     import math
 
@@ -508,6 +521,8 @@ def _rendered_lights(stage, scope, time) -> tuple[list, list]:
                 f"{prim.GetPath()}: E⊥ {rgb.tolist()}, angle {angle} or its transform is not a finite, "
                 "non-negative light"
             )
+        if profile is not None:
+            rgb, angle = profile.read(rgb, angle)
         base = DistantLight(z / length, rgb, angle, Region(0, 1, 0, 1), 0.0)
         for out, factor in ((diffuse, get(light.GetDiffuseAttr(), 1.0)), (specular, get(light.GetSpecularAttr(), 1.0))):
             if float(factor) > 0:
@@ -546,6 +561,7 @@ def evaluate_rig(
     colorspace: str | None = None,
     time: float | None = None,
     glossy_alpha=None,
+    profile: str = "usd",
 ) -> dict:
     """
     Errors of the rig layer ``rig_path`` (any rig: ours or not) against the
@@ -556,6 +572,8 @@ def evaluate_rig(
     whatever of the dome still lights in the composition (hybrid mode keeps
     its specular; add mode all of it). ``glossy_alpha``: the GGX α of the
     glossy effect (default :data:`usdlightcut.evaluate.GLOSSY_ROUGHNESS`).
+    ``profile``: read the rig, and the dome, as that renderer does
+    (:mod:`usdlightcut.profiles`; default the UsdLux spec).
     """
     from pxr import Sdf, Tf, Usd
 
@@ -565,6 +583,13 @@ def evaluate_rig(
     from usdlightcut.stage import default_time, open_stage, read_dome
     from usdlightcut.writers import rig_scope_path
 
+    from usdlightcut.profiles import profile_named
+    from usdlightcut.stage import blackbody_rgb
+
+    try:
+        renderer = profile_named(profile)
+    except ValueError as error:
+        raise BadInputError(str(error)) from None
     effects = EFFECTS if effects is None else tuple(effects)
     unknown = sorted(set(effects) - set(EFFECTS))
     if unknown:
@@ -585,14 +610,15 @@ def evaluate_rig(
     root.subLayerPaths.append(os.path.abspath(rig_path))
     root.subLayerPaths.append(stage.GetRootLayer().identifier)
     composed = Usd.Stage.Open(root)  # both layers are known to open
-    diffuse, specular = _rendered_lights(composed, rig_scope_path(source.path), time)
+    diffuse, specular = _rendered_lights(composed, rig_scope_path(source.path), time, renderer)
     if not diffuse and not specular:
         raise BadInputError(f"{rig_path!r} has no DistantLights under {rig_scope_path(source.path)}")
     dome_diffuse, dome_specular = _dome_share(composed, source, time)
     environment = load_environment(source, bad_texels=bad_texels, colorspace=colorspace)
     reference = DomeReference(
         environment.texture.rgb,
-        scale=source.radiance_scale,
+        scale=renderer.dome_scale(source.intensity, source.exposure, source.color,
+                                  None if source.color_temperature is None else blackbody_rgb(source.color_temperature)),
         rotation=source.rotation,
         luminance_weights=environment.color_space[1],
         up=world_up(source.up_axis),
@@ -608,4 +634,5 @@ def evaluate_rig(
     )
     report["rig"] = rig_path
     report["dome"] = source.path
+    report["profile"] = renderer.name
     return report

@@ -96,7 +96,8 @@ class SceneEffects:
 
     @property
     def diffuse(self) -> bool:
-        return not self.surfaces or any(look.metallic < 1.0 for look in self.surfaces)
+        """A diffuse lobe, or a specular one rough enough to count as diffuse (a rough metal)."""
+        return not self.surfaces or any(look.metallic < 1.0 or look.kind == "diffuse" for look in self.surfaces)
 
     @property
     def glossy_roughness(self) -> tuple[float, ...]:

@@ -41,10 +41,16 @@ __all__ = [
     "local_opinions",
     "local_active_opinion",
     "tf_error_summary",
+    "blackbody_rgb",
 ]
 
 #: ``inputs:texture:format`` values the converter handles today.
 SUPPORTED_FORMATS = ("automatic", "latlong", "angular", "mirroredBall", "cubeMapVerticalCross")
+
+
+def blackbody_rgb(temperature: float) -> np.ndarray:
+    """UsdLux's RGB of a blackbody at ``temperature`` kelvin (normalised as UsdLux does)."""
+    return np.asarray(UsdLux.BlackbodyTemperatureAsRgb(float(temperature)), np.float64)
 
 
 @dataclass(frozen=True)
@@ -126,7 +132,7 @@ class DomeSource:
         """
         scale = self.intensity * 2.0**self.exposure * np.asarray(self.color, np.float64)
         if self.color_temperature is not None:
-            scale = scale * np.asarray(UsdLux.BlackbodyTemperatureAsRgb(self.color_temperature), np.float64)
+            scale = scale * blackbody_rgb(self.color_temperature)
         return scale
 
 

@@ -1,0 +1,153 @@
+"""The render check (#9): the dome and the rig rendered by Mitsuba 3, and the renderer profiles."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from pxr import Sdf, Usd, UsdGeom, UsdLux
+
+from usdlightcut import convert
+from usdlightcut.pipeline import evaluate_rig
+from usdlightcut.profiles import PROFILES
+from usdlightcut.render_check import envmap_rows, mitsuba_available
+
+from conftest import SAMPLES, write_rgb_exr
+
+MISSING = mitsuba_available()
+needs_mitsuba = pytest.mark.skipif(MISSING is not None, reason=f"Mitsuba 3 is not installed: {MISSING}")
+
+
+def run(*arguments):
+    return subprocess.run([sys.executable, "-m", "usdlightcut", *map(str, arguments)], capture_output=True, text=True)
+
+
+def hot_texel_scene(folder, *, rotate_y=None, height=128, width=256, texel=(40, 70)) -> str:
+    """A black dome with one hot texel over a unit sphere on a ground: its light is one point source."""
+    rgb = np.zeros((height, width, 3), np.float32)
+    rgb[texel] = (5.0e4, 4.0e4, 3.0e4)
+    write_rgb_exr(os.path.join(str(folder), "hot.exr"), rgb)
+    path = os.path.join(str(folder), "stage.usda")
+    stage = Usd.Stage.CreateNew(path)
+    UsdGeom.Xform.Define(stage, "/World")
+    dome = UsdLux.DomeLight.Define(stage, "/World/Sky")
+    dome.CreateTextureFileAttr(Sdf.AssetPath("./hot.exr"))
+    if rotate_y is not None:
+        UsdGeom.Xformable(dome).AddRotateYOp().Set(rotate_y)
+    sphere = UsdGeom.Sphere.Define(stage, "/World/Ball")
+    sphere.AddTranslateOp().Set((0.0, 1.0, 0.0))
+    ground = UsdGeom.Mesh.Define(stage, "/World/Ground")
+    ground.CreatePointsAttr([(-8, 0, 8), (8, 0, 8), (8, 0, -8), (-8, 0, -8)])
+    ground.CreateFaceVertexCountsAttr([4])
+    ground.CreateFaceVertexIndicesAttr([0, 1, 2, 3])
+    ground.CreateExtentAttr([(-8, 0, -8), (8, 0, 8)])
+    stage.GetRootLayer().Save()
+    return path
+
+
+def test_envmap_rows_put_each_texel_where_usd_has_it():
+    # A map linear in v stays linear: row k of the result sits at v = k/H.
+    height = 8
+    v = (np.arange(height) + 0.5) / height
+    rgb = np.repeat(v[:, None, None], 3, axis=2) * np.ones((height, 4, 3))
+    rows = envmap_rows(rgb)[:, 0, 0]
+    np.testing.assert_allclose(rows[1:-1], np.arange(1, height) / height, atol=1e-7)
+    assert rows.shape == (height + 1,)
+
+
+@needs_mitsuba
+class TestRenderCheck:
+    @pytest.mark.parametrize("rotate_y", [None, 63.0])
+    def test_a_point_source_dome_renders_as_its_one_light(self, tmp_path, rotate_y):
+        from usdlightcut.render_check import render_check
+
+        stage = hot_texel_scene(tmp_path, rotate_y=rotate_y)
+        # One region, a point light at the texel's direction with its energy: the same light.
+        convert(stage, n=1, method="debevec2005", angle=0.0)
+        report = render_check(stage, resolution=24, spp=128)
+        assert report["lights"] == 1 and report["emitters"] == 1
+        # What is left is the texel's 1.4° extent, Mitsuba's bilinear lookup and the noise.
+        assert report["relRMSE"] < 0.05 and abs(report["meanRatio"] - 1.0) < 0.02, report
+        assert report["ground"]["relRMSE"] < 0.06
+
+        # The rig of the dome turned half round is seen as wrong: the check measures something.
+        (tmp_path / "turned").mkdir()
+        turned = hot_texel_scene(tmp_path / "turned", rotate_y=(rotate_y or 0.0) + 180.0)
+        wrong = convert(turned, n=1, method="debevec2005", angle=0.0).output_path
+        assert render_check(stage, wrong, resolution=24, spp=128)["relRMSE"] > 0.3
+
+    def test_a_sample_rig_through_the_command_line(self, tmp_path):
+        shutil.copytree(os.path.join(SAMPLES, "courtyard"), tmp_path / "courtyard")
+        stage = tmp_path / "courtyard" / "stage.usda"
+        assert run(stage, "-n", 16, "-q", "--force").returncode == 0
+        picture = tmp_path / "sbs.png"
+        process = run("render-check", stage, "--resolution", 16, "--spp", 32, "--image", picture, "--json")
+        assert process.returncode == 0, process.stderr
+        report = json.loads(process.stdout)
+        assert report["lights"] == 16 and report["emitters"] == 16 * 16  # 16 directions per cone
+        assert report["pixels"] > 0 and report["noiseFloor"] > 0 and report["relRMSE"] < 0.5
+        assert report["evaluatorAtGroundPixels"] is not None and os.path.getsize(picture) > 0
+        text = run("render-check", stage, "--resolution", 8, "--spp", 8)
+        assert text.returncode == 0 and "rig vs dome: relRMSE" in text.stdout
+
+    def test_bad_input_is_one_line(self, tmp_path):
+        missing = run("render-check", tmp_path / "none.usda")
+        assert missing.returncode == 2 and missing.stderr.count("\n") == 1 and "Traceback" not in missing.stderr
+
+
+def test_without_mitsuba_the_render_check_says_what_to_install(tmp_path):
+    code = ("import sys; sys.modules['mitsuba'] = None\n"
+            "from usdlightcut.cli import main\n"
+            f"sys.exit(main(['render-check', {os.path.join(SAMPLES, 'courtyard', 'stage.usda')!r}]))\n")
+    process = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert process.returncode == 2 and "pip install \"usdlightcut[render]\"" in process.stderr
+    assert process.stderr.count("\n") == 1
+
+
+class TestProfiles:
+    def test_a_blender_rig_read_as_blender_is_the_usd_rig_read_by_the_spec(self, tmp_path):
+        shutil.copytree(os.path.join(SAMPLES, "studio"), tmp_path / "studio")  # exposure −0.5, intensity 2
+        stage = str(tmp_path / "studio" / "stage.usda")
+        usd = convert(stage, n=16, output=str(tmp_path / "usd.usda"))
+        blender = convert(stage, n=16, output=str(tmp_path / "blender.usda"), profile="blender")
+        spec = evaluate_rig(stage, usd.output_path, effects=("diffuse", "shadow"))
+        as_blender = evaluate_rig(stage, blender.output_path, effects=("diffuse", "shadow"), profile="blender")
+        for effect in ("diffuse", "shadow"):
+            assert as_blender[effect]["relRMS"] == pytest.approx(spec[effect]["relRMS"], rel=1e-5, abs=1e-7)
+        assert as_blender["energy"] == pytest.approx(spec["energy"], rel=1e-6)
+
+    def test_the_blender_profile_authors_a_quarter_intensity_half_angle_and_no_dome_exposure(self, tmp_path):
+        shutil.copytree(os.path.join(SAMPLES, "studio"), tmp_path / "studio")
+        stage = str(tmp_path / "studio" / "stage.usda")
+        usd = convert(stage, n=4, output=str(tmp_path / "usd.usda"))
+        blender = convert(stage, n=4, output=str(tmp_path / "blender.usda"), profile="blender")
+        a, b = Usd.Stage.Open(usd.output_path), Usd.Stage.Open(blender.output_path)
+        exposure = -0.5  # the studio dome's: Blender shows the dome without it
+        for prim in a.GetPrimAtPath("/World/Env/Sky_lightcut").GetChildren():
+            other = b.GetPrimAtPath(prim.GetPath())
+            intensity = prim.GetAttribute("inputs:intensity").Get()
+            assert other.GetAttribute("inputs:intensity").Get() == pytest.approx(
+                intensity / 4.0 / 2.0**exposure, rel=2e-6)
+            assert other.GetAttribute("inputs:angle").Get() == pytest.approx(
+                prim.GetAttribute("inputs:angle").Get() / 2.0, abs=1e-4)
+        assert dict(b.GetRootLayer().customLayerData)["usdlightcut"]["profile"] == "blender"
+        # A spec reader sees the light a quarter as strong, times 2^0.5 for the dropped exposure.
+        read_by_spec = evaluate_rig(stage, blender.output_path, effects=("diffuse",))
+        assert read_by_spec["energy"] == pytest.approx(2.0**0.5 / 4.0, rel=1e-5)
+
+    def test_profiles_are_checked_and_kept(self, tmp_path):
+        from usdlightcut.pipeline import check_rig, publish
+
+        shutil.copytree(os.path.join(SAMPLES, "sun_sky"), tmp_path / "s")
+        stage = str(tmp_path / "s" / "stage.usda")
+        convert(stage, n=4, profile="blender", force=True)
+        assert check_rig(stage, profile="blender").up_to_date
+        assert check_rig(stage, profile="usd").reasons == ["profile changed: 'blender' -> 'usd'"]
+        assert publish(stage).action == "unchanged"
+        assert run(stage, "--profile", "karma").returncode == 2
+        assert set(PROFILES) == {"usd", "blender"}

@@ -1,0 +1,131 @@
+"""
+Renderer profiles: authoring a rig so that it matches the dome in a given renderer
+==================================================================================
+
+UsdLux defines a DistantLight's illuminance on a facing surface as
+``intensity · 2^exposure · color`` (with ``inputs:normalize``) and its cone
+by ``inputs:angle``, the full angle; the ``usd`` profile authors exactly that.
+Some renderers read the same attributes differently; a profile authors the
+rig so that, *as that renderer reads it*, each light has the E⊥ and angle the
+conversion computed and the dome's light is matched as that renderer shows
+the dome.
+
+=========  =================================================================
+``usd``    (default) The UsdLux specification (see
+           ``../shared/docs/usdlux-conventions.md`` and
+           :mod:`usdlightcut.writers.usd_layer`).
+``blender``  Blender's USD importer, as of the 4.x–5.x sources
+           (``blender/blender``, ``source/blender/io/usd/intern/``):
+           ``usd_reader_light.cc`` reads a DistantLight as a Sun of
+           ``energy = intensity * 4.0f`` ("Unclear why, but approximately
+           matches Karma") and ``sun_angle = DEG2RADF(angle * 2.0f)``, and
+           applies ``2^exposure`` (commit c58e695f folds it into the energy,
+           later versions copy it to the light's exposure: the same light);
+           ``usd_reader_domelight.cc`` / ``usd_light_convert.cc``
+           (``dome_light_to_world_material``, commit f92418fb) set the world's
+           Background Strength to ``intensity`` and multiply by ``color``,
+           and read neither ``inputs:exposure`` nor the colour temperature.
+           Its exporter (``usd_writer_light.cc``) inverts the light factors
+           (``energy / 4``, ``sun_angle / 2``). So the profile authors each
+           light's ``intensity`` as E⊥/4 and its ``angle`` as half the cone,
+           and takes the dome's light without its exposure and temperature,
+           as Blender shows it. Importers older than the angle doubling
+           (before Blender 4.x, e.g. blender/blender@049d6b71) read the angle
+           as authored: their sun comes out half as wide.
+=========  =================================================================
+
+The factors come from reading those sources; the test suite checks that a
+rig written with a profile and read back with the same profile is the rig
+of the ``usd`` profile read as the spec says. The MaxScript and JSON
+writers are not affected (they state physical quantities).
+
+This module knows nothing of USD.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Profile", "PROFILES", "DEFAULT_PROFILE", "profile_named"]
+
+
+@dataclass(frozen=True)
+class Profile:
+    """How a renderer reads a DistantLight and a DomeLight."""
+
+    name: str
+    summary: str
+    #: The renderer's E⊥ per unit of ``intensity · 2^exposure · color`` (normalize on).
+    light_scale: float = 1.0
+    #: The renderer's cone (full angle) per degree of ``inputs:angle``.
+    angle_scale: float = 1.0
+    #: Whether the renderer applies the dome's ``inputs:exposure`` and colour temperature.
+    dome_exposure: bool = True
+    dome_temperature: bool = True
+
+    def dome_scale(self, intensity: float, exposure: float, color, blackbody=None) -> np.ndarray:
+        """
+        The RGB factor the renderer puts on the dome's texture.
+
+        Examples
+        --------
+        >>> PROFILES["blender"].dome_scale(2.0, 1.0, (1.0, 0.5, 0.25)).tolist()
+        [2.0, 1.0, 0.5]
+        >>> PROFILES["usd"].dome_scale(2.0, 1.0, (1.0, 0.5, 0.25)).tolist()
+        [4.0, 2.0, 1.0]
+        """
+        scale = float(intensity) * np.asarray(color, np.float64)
+        if self.dome_exposure:
+            scale = scale * 2.0 ** float(exposure)
+        if self.dome_temperature and blackbody is not None:
+            scale = scale * np.asarray(blackbody, np.float64)
+        return scale
+
+    def authored(self, illuminance: np.ndarray, angle: float) -> tuple[np.ndarray, float]:
+        """
+        What to author (E⊥ as ``intensity · color``, ``inputs:angle``) for a
+        light the renderer should read as ``illuminance`` and ``angle``.
+
+        Examples
+        --------
+        >>> e, angle = PROFILES["blender"].authored(np.array([4.0, 8.0, 2.0]), 1.0)
+        >>> e.tolist(), angle
+        ([1.0, 2.0, 0.5], 0.5)
+        """
+        return np.asarray(illuminance, np.float64) / self.light_scale, float(angle) / self.angle_scale
+
+    def read(self, illuminance: np.ndarray, angle: float) -> tuple[np.ndarray, float]:
+        """The inverse of :meth:`authored`: what the renderer makes of an authored light."""
+        return np.asarray(illuminance, np.float64) * self.light_scale, float(angle) * self.angle_scale
+
+
+#: Profiles by name (``--profile``).
+PROFILES: dict[str, Profile] = {
+    "usd": Profile("usd", "the UsdLux specification"),
+    "blender": Profile(
+        "blender", "Blender's USD importer (4.x-5.x): sun energy = 4 x intensity, sun angle = 2 x angle, "
+        "dome exposure and temperature dropped",
+        light_scale=4.0, angle_scale=2.0, dome_exposure=False, dome_temperature=False,
+    ),
+}
+
+DEFAULT_PROFILE = "usd"
+
+
+def profile_named(name: str) -> Profile:
+    """
+    The profile called ``name``.
+
+    Examples
+    --------
+    >>> profile_named("nope")
+    Traceback (most recent call last):
+    ...
+    ValueError: unknown profile 'nope'; choose one of: usd, blender
+    """
+    try:
+        return PROFILES[name]
+    except KeyError:
+        raise ValueError(f"unknown profile {name!r}; choose one of: {', '.join(PROFILES)}") from None
