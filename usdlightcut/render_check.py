@@ -30,7 +30,7 @@ extra, ``pip install "usdlightcut[render]"``):
 -   **Geometry**: visible gprims of purpose default/render — Sphere, Cube,
     Cylinder and Cone (tessellated, 64 segments), Plane, Mesh (polygons
     fanned into triangles) — in world space. Every surface is Lambertian of
-    albedo 0.5: the check is of the light, not the materials.
+    albedo 0.5 on both sides: the check is of the light, not the materials.
 -   **Camera**: the stage's (the RenderSettings' if any, else the first
     Camera), else one framing the gprims that are not flat (a ground plane
     does not set the framing).
@@ -148,14 +148,21 @@ def _tube(radius_bottom: float, radius_top: float, height: float, axis: str, seg
     return points[:, order], np.vstack([sides, caps])
 
 
+#: Every surface: Lambertian of albedo 0.5, on both sides (a mesh's winding need not be right for the check).
+_SURFACE = {"type": "twosided", "bsdf": {"type": "diffuse", "reflectance": {"type": "rgb", "value": [0.5, 0.5, 0.5]}}}
+
+
 def _mesh(name: str, points: np.ndarray, triangles: np.ndarray):
     import mitsuba as mi
 
-    mesh = mi.Mesh(name, len(points), len(triangles), has_vertex_normals=False, has_vertex_texcoords=False)
+    properties = mi.Properties()
+    properties["bsdf"] = mi.load_dict(_SURFACE)
+    mesh = mi.Mesh(name, len(points), len(triangles), properties, has_vertex_normals=False,
+                   has_vertex_texcoords=False)
     parameters = mi.traverse(mesh)
     parameters["vertex_positions"] = np.ascontiguousarray(points, np.float32).ravel()
     parameters["faces"] = np.ascontiguousarray(triangles, np.uint32).ravel()
-    parameters.update()  # the mesh's default BSDF: Lambertian, albedo 0.5
+    parameters.update()
     return mesh
 
 
@@ -167,7 +174,6 @@ def _shapes(stage, time) -> tuple[dict, list[str], list[np.ndarray], set[str]]:
     from pxr import UsdGeom
 
     shapes, skipped, bounds, flat = {}, [], [], set()
-    diffuse = {"type": "diffuse", "reflectance": {"type": "rgb", "value": [0.5, 0.5, 0.5]}}
     for index, prim in enumerate(stage.Traverse()):
         if not prim.IsA(UsdGeom.Gprim):
             continue
@@ -184,7 +190,7 @@ def _shapes(stage, time) -> tuple[dict, list[str], list[np.ndarray], set[str]]:
         if kind == "Sphere":
             centre = matrix[:3, 3]
             radius = float(get("radius", 1.0)) * float(np.cbrt(abs(np.linalg.det(matrix[:3, :3]))))
-            shapes[key] = {"type": "sphere", "center": centre.tolist(), "radius": radius, "bsdf": diffuse}
+            shapes[key] = {"type": "sphere", "center": centre.tolist(), "radius": radius, "bsdf": _SURFACE}
             bounds.append(np.array([centre - radius, centre + radius]))
             continue
         if kind == "Cube":
