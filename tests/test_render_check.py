@@ -27,7 +27,7 @@ def run(*arguments):
     return subprocess.run([sys.executable, "-m", "usdlightcut", *map(str, arguments)], capture_output=True, text=True)
 
 
-def hot_texel_scene(folder, *, rotate_y=None, height=128, width=256, texel=(40, 70)) -> str:
+def hot_texel_scene(folder, *, rotate_y=None, exposure=None, height=128, width=256, texel=(40, 70)) -> str:
     """A black dome with one hot texel over a unit sphere on a ground: its light is one point source."""
     rgb = np.zeros((height, width, 3), np.float32)
     rgb[texel] = (5.0e4, 4.0e4, 3.0e4)
@@ -39,6 +39,8 @@ def hot_texel_scene(folder, *, rotate_y=None, height=128, width=256, texel=(40, 
     dome.CreateTextureFileAttr(Sdf.AssetPath("./hot.exr"))
     if rotate_y is not None:
         UsdGeom.Xformable(dome).AddRotateYOp().Set(rotate_y)
+    if exposure is not None:
+        dome.CreateExposureAttr(exposure)
     sphere = UsdGeom.Sphere.Define(stage, "/World/Ball")
     sphere.AddTranslateOp().Set((0.0, 1.0, 0.0))
     ground = UsdGeom.Mesh.Define(stage, "/World/Ground")
@@ -95,6 +97,37 @@ class TestRenderCheck:
         text = run("render-check", stage, "--resolution", 8, "--spp", 8)
         assert text.returncode == 0 and "rig vs dome: relRMSE" in text.stdout
 
+    def test_every_gprim_kind_is_drawn_and_the_domes_own_diffuse_is_kept(self, tmp_path):
+        from usdlightcut.render_check import render_check
+
+        stage_path = hot_texel_scene(tmp_path)
+        stage = Usd.Stage.Open(stage_path)
+        stage.RemovePrim("/World/Ground")
+        plane = UsdGeom.Plane.Define(stage, "/World/Floor")
+        plane.CreateAxisAttr("Y")
+        plane.CreateWidthAttr(16.0)
+        plane.CreateLengthAttr(16.0)
+        UsdGeom.Cube.Define(stage, "/World/Box").AddTranslateOp().Set((2.0, 0.5, 0.0))
+        UsdGeom.Cylinder.Define(stage, "/World/Post").AddTranslateOp().Set((-2.0, 1.0, 0.0))
+        UsdGeom.Cone.Define(stage, "/World/Cone").AddTranslateOp().Set((0.0, 1.0, -2.0))
+        UsdLux.DomeLight(stage.GetPrimAtPath("/World/Sky")).CreateDiffuseAttr(0.5)
+        stage.GetRootLayer().Save()
+        convert(stage_path, n=1, method="debevec2005", angle=0.0)
+        report = render_check(stage_path, resolution=24, spp=128)
+        assert report["skipped"] == [] and report["ground"]["pixels"] > 0
+        assert report["evaluatorAtGroundPixels"] is None  # not the evaluator's one-sphere case
+        assert abs(report["meanRatio"] - 1.0) < 0.03 and report["relRMSE"] < 0.06, report
+
+    def test_a_mesh_with_bad_indices_is_bad_input(self, tmp_path):
+        stage_path = hot_texel_scene(tmp_path)
+        convert(stage_path, n=1)
+        layer = Sdf.Layer.FindOrOpen(stage_path)
+        layer.GetAttributeAtPath("/World/Ground.faceVertexIndices").default = [0, 1, 2, 9]
+        layer.Save()
+        process = run("render-check", stage_path, "--resolution", 8, "--spp", 8)
+        assert process.returncode == 2 and "do not fit its 4 points" in process.stderr
+        assert process.stderr.count("\n") == 1
+
     def test_bad_input_is_one_line(self, tmp_path):
         missing = run("render-check", tmp_path / "none.usda")
         assert missing.returncode == 2 and missing.stderr.count("\n") == 1 and "Traceback" not in missing.stderr
@@ -140,14 +173,40 @@ class TestProfiles:
         read_by_spec = evaluate_rig(stage, blender.output_path, effects=("diffuse",))
         assert read_by_spec["energy"] == pytest.approx(2.0**0.5 / 4.0, rel=1e-5)
 
+    def test_a_forced_replace_with_the_blender_profile_warns_and_reads_the_dome_as_lighting(self, tmp_path):
+        shutil.copytree(os.path.join(SAMPLES, "sun_sky"), tmp_path / "s")
+        stage = str(tmp_path / "s" / "stage.usda")
+        conversion = convert(stage, n=4, profile="blender", dome_mode="replace", force=True)
+        assert any("ignores a dome's inputs:diffuse" in warning for warning in conversion.warnings)
+        # Read as Blender reads it, the dome still lights beside the rig: the light is double.
+        report = evaluate_rig(stage, conversion.output_path, effects=("diffuse",), profile="blender")
+        assert report["diffuse"]["relRMS"] == pytest.approx(1.0, abs=0.02)
+
+    @needs_mitsuba
+    def test_render_check_reads_a_blender_rig_the_blender_way(self, tmp_path):
+        from usdlightcut.render_check import render_check
+
+        stage = hot_texel_scene(tmp_path, exposure=1.0)
+        convert(stage, n=1, method="debevec2005", angle=0.0, profile="blender")
+        as_blender = render_check(stage, resolution=16, spp=32, profile="blender")
+        by_the_spec = render_check(stage, resolution=16, spp=32)
+        assert abs(as_blender["meanRatio"] - 1.0) < 0.03
+        # Read by the spec: a quarter of the light, against a dome twice as bright (its exposure).
+        assert by_the_spec["meanRatio"] == pytest.approx(0.125, rel=0.05)
+
     def test_profiles_are_checked_and_kept(self, tmp_path):
         from usdlightcut.pipeline import check_rig, publish
 
         shutil.copytree(os.path.join(SAMPLES, "sun_sky"), tmp_path / "s")
         stage = str(tmp_path / "s" / "stage.usda")
-        convert(stage, n=4, profile="blender", force=True)
+        conversion = convert(stage, n=4, profile="blender", force=True)
+        # Blender reads neither inputs:diffuse nor inputs:specular of a dome: only deactivating turns it off.
+        assert conversion.plan.dome_mode == "deactivate"
+        layer = Sdf.Layer.FindOrOpen(conversion.output_path)
+        assert layer.GetPrimAtPath("/World/Env/Sky").active is False
         assert check_rig(stage, profile="blender").up_to_date
-        assert check_rig(stage, profile="usd").reasons == ["profile changed: 'blender' -> 'usd'"]
+        reasons = check_rig(stage, profile="usd").reasons
+        assert reasons[0] == "profile changed: 'blender' -> 'usd'" and "deactivate" in reasons[1]
         assert publish(stage).action == "unchanged"
         assert run(stage, "--profile", "karma").returncode == 2
         assert set(PROFILES) == {"usd", "blender"}

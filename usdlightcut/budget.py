@@ -155,13 +155,15 @@ class Plan:
         return f"{self.dome_mode}: {', '.join(names) or 'nothing seen'}"
 
 
-def plan_effects(scene, dome_mode: str | None = None) -> Plan:
+def plan_effects(scene, dome_mode: str | None = None, *, multipliers: bool = True) -> Plan:
     """
     The dome mode (``dome_mode`` if given) and the effects the lights carry
     for ``scene``: a :class:`usdlightcut.scene.SceneEffects`, or anything
     with its attributes (``surfaces``, ``diffuse``, ``glossy_roughness``,
     ``near_mirror``, ``shadows``, ``background``); None when the scene could
-    not be read (then as a stage without geometry).
+    not be read (then as a stage without geometry). ``multipliers``: the
+    target renderer applies a dome's ``inputs:diffuse``/``inputs:specular``;
+    if not (:mod:`usdlightcut.profiles`), the dome can only be deactivated.
 
     Examples
     --------
@@ -175,13 +177,24 @@ def plan_effects(scene, dome_mode: str | None = None) -> Plan:
     ('diffuse', 'shadow')
     """
     warnings: list[str] = []
+    if not multipliers:
+        if dome_mode in ("replace", "hybrid"):
+            warnings.append(f"--dome-mode {dome_mode}: this renderer ignores a dome's inputs:diffuse and "
+                            "inputs:specular, so the dome keeps lighting beside the rig (deactivate turns it off)")
+        elif dome_mode is None:
+            plan = plan_effects(scene, "deactivate")
+            return Plan("deactivate", "the renderer ignores a dome's inputs:diffuse and inputs:specular: only "
+                        "deactivating it takes its light away (and its background; no hybrid mode there)",
+                        plan.effects, plan.glossy_roughness, plan.lights_carry, plan.dome_carries,
+                        plan.warnings)
     if scene is None or not scene.surfaces:
         what = "the scene could not be read" if scene is None else "no lit geometry (a lighting publish?)"
         mode = dome_mode or "replace"
         reason = (f"{what}: the rig is budgeted for any asset, diffuse and shadows"
                   if dome_mode is None else f"--dome-mode {dome_mode}")
         return Plan(mode, reason, ("diffuse", "shadow"), (),
-                    ("diffuse", "shadows"), _dome_keeps(mode, background=False), _mode_warnings(mode, False))
+                    ("diffuse", "shadows"), _dome_keeps(mode, background=False),
+                    tuple(warnings) + _mode_warnings(mode, False))
     # The threshold on the materials' own roughness, not the rounded one of the report.
     looks = [look for look in scene.surfaces if getattr(look, "kind", None) == "glossy"]
     raw = [look.roughness for look in looks] if looks else list(scene.glossy_roughness)

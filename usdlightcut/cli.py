@@ -504,6 +504,7 @@ def _render_check_parser() -> argparse.ArgumentParser:
     parser.add_argument("--profile", choices=list(PROFILES), default=DEFAULT_PROFILE,
                         help="read the rig and the dome as this renderer does (default usd)")
     parser.add_argument("--image", metavar="OUT.png", help="also write dome | rig | difference x 10 (needs Pillow)")
+    parser.add_argument("--force", action="store_true", help="replace an --image that usdlightcut did not write")
     parser.add_argument("--json", action="store_true", help="print a JSON report on stdout")
     return parser
 
@@ -535,7 +536,8 @@ def _render_check(argv: list[str]) -> int:
 
     def work() -> int:
         report = render_check(arguments.stage, arguments.rig, dome=arguments.dome, resolution=arguments.resolution,
-                              spp=arguments.spp, profile=arguments.profile, images=arguments.image)
+                              spp=arguments.spp, profile=arguments.profile, images=arguments.image,
+                              force=arguments.force)
         _print(_json(report) if arguments.json else _render_summary(report))
         return EXIT_OK
 

@@ -761,7 +761,7 @@ def convert(
         scene = None
         warnings.append(f"scene analysis skipped: {' '.join(str(error).split())}")
     dome_mode_rule = "auto" if dome_mode is None else "asked"
-    plan = plan_effects(scene, dome_mode)
+    plan = plan_effects(scene, dome_mode, multipliers=renderer.dome_multipliers)
     dome_mode = plan.dome_mode
     warnings.extend(plan.warnings)
     timings["stage"] = perf_counter() - start
@@ -956,8 +956,9 @@ def _write_outputs(
         variants=lod,
         default_variant=(f"n{n}" if variants and n in variants else None),
         emission={
-            "diffuse": source.diffuse,
-            "specular": source.specular,
+            # What the dome gives diffuse and specular surfaces, as the renderer reads it.
+            "diffuse": source.diffuse if profile.dome_multipliers else 1.0,
+            "specular": source.specular if profile.dome_multipliers else 1.0,
             "carried": source.carried,
             "schemas": source.applied_schemas,
             # Only a Gf.ColorSpace name goes on the lights' colours.

@@ -174,7 +174,10 @@ def _budget_changes(stage, source, recorded: dict, requested: dict) -> list[str]
     # The scene's plan under the rig's own mode where it was asked (or is
     # asked now: a new mode is a reason of its own).
     mode = None if auto_mode else recorded.get("domeMode")
-    now = plan_effects(scene, mode).signature()
+    from usdlightcut.profiles import PROFILES
+
+    renderer = PROFILES.get(str(requested.get("profile", recorded.get("profile", "usd"))), PROFILES["usd"])
+    now = plan_effects(scene, mode, multipliers=renderer.dome_multipliers).signature()
     had = str(recorded["budget"])
     if auto_n and now != had or auto_mode and now.split(":")[0] != had.split(":")[0]:
         return [f"the scene's effects changed: {had!r} -> {now!r}"]
@@ -530,13 +533,19 @@ def _rendered_lights(stage, scope, time, profile=None) -> tuple[list, list]:
     return diffuse, specular
 
 
-def _dome_share(stage, source, time) -> tuple[float, float]:
-    """What of the dome still lights in ``stage``: its diffuse and specular factors (0 if off)."""
+def _dome_share(stage, source, time, profile=None) -> tuple[float, float]:
+    """
+    What of the dome still lights in ``stage``: its diffuse and specular
+    factors (0 if off); 1 and 1 while it is active for a ``profile`` whose
+    renderer ignores those multipliers.
+    """
     from pxr import UsdGeom, UsdLux
 
     prim = stage.GetPrimAtPath(source.path)
     if not prim or not prim.IsActive() or UsdGeom.Imageable(prim).ComputeVisibility(time) == UsdGeom.Tokens.invisible:
         return 0.0, 0.0
+    if profile is not None and not profile.dome_multipliers:
+        return 1.0, 1.0
     light = UsdLux.LightAPI(prim)
     shares = []
     for attribute in (light.GetDiffuseAttr(), light.GetSpecularAttr()):
@@ -613,7 +622,10 @@ def evaluate_rig(
     diffuse, specular = _rendered_lights(composed, rig_scope_path(source.path), time, renderer)
     if not diffuse and not specular:
         raise BadInputError(f"{rig_path!r} has no DistantLights under {rig_scope_path(source.path)}")
-    dome_diffuse, dome_specular = _dome_share(composed, source, time)
+    dome_diffuse, dome_specular = _dome_share(composed, source, time, renderer)
+    # What the dome gave in the source stage, as the renderer reads it.
+    source_diffuse, source_specular = ((source.diffuse, source.specular) if renderer.dome_multipliers
+                                       else (1.0, 1.0))
     environment = load_environment(source, bad_texels=bad_texels, colorspace=colorspace)
     reference = DomeReference(
         environment.texture.rgb,
@@ -627,10 +639,10 @@ def evaluate_rig(
     )
     # Relative to what the dome gave in the source stage.
     report = reference.evaluate(
-        _divided(diffuse, source.diffuse),
-        specular_lights=_divided(specular, source.specular),
-        dome_diffuse=dome_diffuse / source.diffuse if source.diffuse > 0 else 0.0,
-        dome_specular=dome_specular / source.specular if source.specular > 0 else 0.0,
+        _divided(diffuse, source_diffuse),
+        specular_lights=_divided(specular, source_specular),
+        dome_diffuse=dome_diffuse / source_diffuse if source_diffuse > 0 else 0.0,
+        dome_specular=dome_specular / source_specular if source_specular > 0 else 0.0,
     )
     report["rig"] = rig_path
     report["dome"] = source.path

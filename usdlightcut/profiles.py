@@ -24,14 +24,21 @@ the dome.
            ``usd_reader_domelight.cc`` / ``usd_light_convert.cc``
            (``dome_light_to_world_material``, commit f92418fb) set the world's
            Background Strength to ``intensity`` and multiply by ``color``,
-           and read neither ``inputs:exposure`` nor the colour temperature.
+           and read neither ``inputs:exposure`` nor the colour temperature,
+           nor ``inputs:diffuse`` / ``inputs:specular``: a dome turned off
+           by those still lights in Blender, so the profile's rigs
+           deactivate the dome (``--dome-mode deactivate``, the only mode
+           Blender honours; there is no hybrid mode there).
            Its exporter (``usd_writer_light.cc``) inverts the light factors
            (``energy / 4``, ``sun_angle / 2``). So the profile authors each
            light's ``intensity`` as E⊥/4 and its ``angle`` as half the cone,
            and takes the dome's light without its exposure and temperature,
            as Blender shows it. Importers older than the angle doubling
-           (before Blender 4.x, e.g. blender/blender@049d6b71) read the angle
-           as authored: their sun comes out half as wide.
+           (e.g. the branch at blender/blender@049d6b71) read the angle
+           as authored: their sun comes out half as wide. Cycles through
+           Hydra (``hydra/light.cpp``) multiplies a DistantLight by 4 but
+           does not double its angle: this profile is Blender's importer,
+           not that delegate.
 =========  =================================================================
 
 The factors come from reading those sources; the test suite checks that a
@@ -64,6 +71,9 @@ class Profile:
     #: Whether the renderer applies the dome's ``inputs:exposure`` and colour temperature.
     dome_exposure: bool = True
     dome_temperature: bool = True
+    #: Whether the renderer applies a dome's ``inputs:diffuse`` / ``inputs:specular``
+    #: (else only ``active = false`` takes a dome's light away).
+    dome_multipliers: bool = True
 
     def dome_scale(self, intensity: float, exposure: float, color, blackbody=None) -> np.ndarray:
         """
@@ -107,7 +117,7 @@ PROFILES: dict[str, Profile] = {
     "blender": Profile(
         "blender", "Blender's USD importer (4.x-5.x): sun energy = 4 x intensity, sun angle = 2 x angle, "
         "dome exposure and temperature dropped",
-        light_scale=4.0, angle_scale=2.0, dome_exposure=False, dome_temperature=False,
+        light_scale=4.0, angle_scale=2.0, dome_exposure=False, dome_temperature=False, dome_multipliers=False,
     ),
 }
 

@@ -59,6 +59,10 @@ from usdlightcut.errors import BadInputError
 
 __all__ = ["render_check", "mitsuba_available", "CONE_SAMPLES", "MAX_DEPTH", "envmap_rows"]
 
+#: Largest image side and sample count (each image is rendered twice).
+MAX_RESOLUTION = 1024
+MAX_SPP = 1 << 16
+
 #: Directional lights per cone light.
 CONE_SAMPLES = 16
 #: Path length: camera → surface → surface → light (one bounce of indirect light).
@@ -190,6 +194,9 @@ def _shapes(stage, time) -> tuple[dict, list[str], list[np.ndarray], set[str]]:
         if kind == "Sphere":
             centre = matrix[:3, 3]
             radius = float(get("radius", 1.0)) * float(np.cbrt(abs(np.linalg.det(matrix[:3, :3]))))
+            axes = np.linalg.norm(matrix[:3, :3], axis=0)
+            if np.ptp(axes) > 1e-6 * axes.max():  # an ellipsoid: drawn round, of its volume
+                skipped.append(f"{prim.GetPath()} (Sphere under a non-uniform scale: drawn as a sphere of its volume)")
             shapes[key] = {"type": "sphere", "center": centre.tolist(), "radius": radius, "bsdf": _SURFACE}
             bounds.append(np.array([centre - radius, centre + radius]))
             continue
@@ -205,15 +212,20 @@ def _shapes(stage, time) -> tuple[dict, list[str], list[np.ndarray], set[str]]:
         elif kind == "Plane":
             width, length = float(get("width", 2.0)) / 2.0, float(get("length", 2.0)) / 2.0
             axis = str(get("axis", "Z"))
-            square = np.array([[-width, -length], [width, -length], [width, length], [-width, length]])
-            order = {"X": [2, 0, 1], "Y": [0, 2, 1], "Z": [0, 1, 2]}[axis]
-            points = np.column_stack([square, np.zeros(4)])[:, order]
+            w, l_ = np.array([-width, width, width, -width]), np.array([-length, -length, length, length])
+            zero = np.zeros(4)
+            # UsdGeomPlane: width along x (axis Z, Y) or z (axis X), length along y (Z, X) or z (Y).
+            points = {"Z": np.column_stack([w, l_, zero]), "Y": np.column_stack([w, zero, l_]),
+                      "X": np.column_stack([zero, l_, w])}[axis]
             triangles = np.array([[0, 1, 2], [0, 2, 3]])
         elif kind == "Mesh":
             mesh = UsdGeom.Mesh(prim)
             points = np.array(mesh.GetPointsAttr().Get(time) or [], np.float64).reshape(-1, 3)
             counts = list(mesh.GetFaceVertexCountsAttr().Get(time) or [])
             indices = list(mesh.GetFaceVertexIndicesAttr().Get(time) or [])
+            if sum(counts) != len(indices) or (indices and not 0 <= min(indices) <= max(indices) < len(points)):
+                raise BadInputError(f"{prim.GetPath()}: faceVertexCounts and faceVertexIndices do not fit its "
+                                    f"{len(points)} points")
             fans, start = [], 0
             for count in counts:
                 face = indices[start:start + count]
@@ -301,6 +313,7 @@ def render_check(
     spp: int = 2048,
     profile: str = "usd",
     images: str | None = None,
+    force: bool = False,
 ) -> dict:
     """
     Render the stage lit by its dome and lit by the rig (composed over it
@@ -317,7 +330,8 @@ def render_check(
         (:mod:`usdlightcut.profiles`).
     images
         Also write the dome-lit, rig-lit and difference images side by side
-        to this PNG (needs Pillow).
+        to this PNG (needs Pillow); ``force``: even over a file usdlightcut
+        did not write.
 
     Returns
     -------
@@ -329,8 +343,15 @@ def render_check(
     problem = mitsuba_available()
     if problem:
         raise BadInputError(problem)
-    if resolution < 4 or spp < 2:
-        raise BadInputError(f"the render check needs at least 4 pixels and 2 samples, got {resolution}, {spp}")
+    if not (4 <= resolution <= MAX_RESOLUTION and 2 <= spp <= MAX_SPP):
+        raise BadInputError(f"the render check takes 4 to {MAX_RESOLUTION} pixels and 2 to {MAX_SPP} samples, "
+                            f"got {resolution} and {spp}")
+    if images:
+        from usdlightcut.writers import check_output
+        from usdlightcut.writers.preview import _pillow
+
+        check_output(images, "png", force=force)
+        _pillow()
     from pxr import Sdf, Tf, Usd
 
     from usdlightcut.convert import default_output_path, load_environment
@@ -365,7 +386,9 @@ def render_check(
     lights, _ = _rendered_lights(composed, rig_scope_path(source.path), time, renderer)
     if not lights:
         raise BadInputError(f"{rig_path!r} has no DistantLights that light diffuse surfaces")
-    dome_diffuse, _ = _dome_share(composed, source, time)
+    dome_diffuse, _ = _dome_share(composed, source, time, renderer)
+    # The dome of the source stage on diffuse surfaces, as the renderer reads it.
+    source_diffuse = source.diffuse if renderer.dome_multipliers else 1.0
     environment = load_environment(source)
     scale = renderer.dome_scale(source.intensity, source.exposure, source.color,
                                 None if source.color_temperature is None else blackbody_rgb(source.color_temperature))
@@ -385,7 +408,7 @@ def render_check(
     envmap = {"type": "envmap", "bitmap": mi.Bitmap(texels), "to_world": mi.ScalarTransform4f(rotation.tolist())}
     integrator = {"type": "path", "max_depth": MAX_DEPTH, "hide_emitters": True}
     base = {"type": "scene", "integrator": integrator, "sensor": sensor, **shapes}
-    dome_scene = dict(base, dome=envmap)
+    dome_scene = dict(base, dome=dict(envmap, scale=float(source_diffuse)))
     rig_scene = dict(base)
     emitters = 0
     for index, light in enumerate(lights):
@@ -399,7 +422,7 @@ def render_check(
             }
             emitters += 1
     if dome_diffuse > 0:  # what of the dome still lights diffuse surfaces beside the rig
-        rig_scene["dome"] = dict(envmap, scale=float(dome_diffuse / source.diffuse) if source.diffuse > 0 else 0.0)
+        rig_scene["dome"] = dict(envmap, scale=float(dome_diffuse))
 
     start = perf_counter()
     aov_scene = mi.load_dict(dict(base, integrator={"type": "aov", "aovs": "si:shape_index,p:position"}))
@@ -428,8 +451,9 @@ def render_check(
         # The flat shapes alone: a ground's irradiance, shadows included (the evaluator's shadow case).
         "ground": _compared(dome_image, rig_image, dome_noise, rig_noise, ground) if ground.any() else None,
         "skipped": skipped,
-        "evaluatorAtGroundPixels": _evaluator_at(positions[ground], stage, time, environment.texture.rgb, scale,
-                                                 source, lights) if ground.any() else None,
+        "evaluatorAtGroundPixels": _evaluator_at(positions[ground], stage, time, environment.texture.rgb,
+                                                 scale * source_diffuse, source, lights, len(bounds))
+        if ground.any() else None,
         "seconds": {key: round(value, 3) for key, value in seconds.items()},
     }
     if images:
@@ -442,7 +466,7 @@ def render_check(
 EVALUATOR_POINTS = 512
 
 
-def _evaluator_at(points, stage, time, rgb, scale, source, lights) -> float | None:
+def _evaluator_at(points, stage, time, rgb, scale, source, lights, solids: int) -> float | None:
     """
     The evaluator's shadow case (:func:`usdlightcut.evaluate.environment_shadow`:
     direct light on the ground, exact visibility past one sphere) at the
@@ -455,18 +479,18 @@ def _evaluator_at(points, stage, time, rgb, scale, source, lights) -> float | No
     from usdlightcut.pipeline import world_up
 
     spheres = [prim for prim in stage.Traverse() if prim.GetTypeName() == "Sphere"]
-    others = [prim for prim in stage.Traverse()
-              if prim.IsA(UsdGeom.Gprim) and prim.GetTypeName() not in ("Sphere", "Mesh", "Plane")]
-    if len(spheres) != 1 or others:
+    if len(spheres) != 1 or solids != 1:  # one sphere, everything else flat
         return None
     matrix = _matrix(UsdGeom.Xformable(spheres[0]), time)
     radius = float(spheres[0].GetAttribute("radius").Get(time) or 1.0)
     radius *= float(np.cbrt(abs(np.linalg.det(matrix[:3, :3]))))
     centre = matrix[:3, 3]
+    up = world_up(source.up_axis)
+    if np.max(np.abs((points - centre) @ up + radius)) > 1e-3 * radius:
+        return None  # the ground is not the plane the sphere rests on
     chosen = points[:: max(1, len(points) // EVALUATOR_POINTS)]
     # Distant light is scale-free: a unit sphere, and the points scaled with it.
     unit = centre + (chosen - centre) / radius
-    up = world_up(source.up_axis)
     truth = environment_shadow(rgb, unit, up, centre, scale=scale, rotation=source.rotation,
                                luminance_weights=_LUMINANCE, cells=1 << 17)
     return irradiance_error(truth, lights_shadow(lights, unit, up, centre), _LUMINANCE)["relRMS"]
@@ -476,6 +500,8 @@ def _compared(dome, rig, dome_noise, rig_noise, mask) -> dict:
     """relRMSE of the rig's image over the dome's on ``mask`` (luminance), with the noise floor."""
     y_dome, y_rig = dome[mask] @ _LUMINANCE, rig[mask] @ _LUMINANCE
     reference = float(np.sqrt(np.mean(y_dome**2)))
+    if not reference > 0:
+        raise BadInputError("the dome lights none of the geometry the camera sees: nothing to compare")
     error = float(np.sqrt(np.mean((y_rig - y_dome) ** 2))) / reference
     floor = float(np.sqrt(np.mean((dome_noise[mask] @ _LUMINANCE) ** 2)
                           + np.mean((rig_noise[mask] @ _LUMINANCE) ** 2))) / reference
@@ -503,8 +529,6 @@ def _write_images(path: str, dome: np.ndarray, rig: np.ndarray, mask: np.ndarray
 
     gap = np.ones((dome.shape[0], 2, 3))
     picture = np.concatenate([encode(dome), gap, encode(rig), gap, encode(difference)], axis=1)
-    import io
+    from usdlightcut.writers.preview import preview_png
 
-    buffer = io.BytesIO()
-    image_module.fromarray((picture * 255.0 + 0.5).astype(np.uint8), "RGB").save(buffer, format="PNG")
-    save_bytes(buffer.getvalue(), path)
+    save_bytes(preview_png(image_module.fromarray((picture * 255.0 + 0.5).astype(np.uint8), "RGB")), path)
