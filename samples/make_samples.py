@@ -196,6 +196,16 @@ def _box(stage, path, low, high):
     return cube
 
 
+def _upright_cylinder(stage, path, *, radius, height, y):
+    """A Y-axis Cylinder centred at height ``y``."""
+    cylinder = UsdGeom.Cylinder.Define(stage, path)
+    cylinder.CreateRadiusAttr(radius)
+    cylinder.CreateHeightAttr(height)
+    cylinder.CreateAxisAttr("Y")
+    cylinder.AddTranslateOp().Set(Gf.Vec3d(0, y, 0))
+    return cylinder
+
+
 def _camera(stage, position, target):
     camera = UsdGeom.Camera.Define(stage, "/World/Camera")
     camera.CreateFocalLengthAttr(35.0)
@@ -226,16 +236,8 @@ def _scene_stage(name: str, texture: str, build) -> str:
 def _turntable(stage):
     clay = _preview_material(stage, "/World/Looks/Clay", colour=(0.55, 0.5, 0.45), roughness=0.95)
     grey = _preview_material(stage, "/World/Looks/Turntable", colour=(0.18, 0.18, 0.18), roughness=1.0)
-    base = UsdGeom.Cylinder.Define(stage, "/World/Geo/Turntable")
-    base.CreateRadiusAttr(1.2)
-    base.CreateHeightAttr(0.1)
-    base.CreateAxisAttr("Y")
-    base.AddTranslateOp().Set(Gf.Vec3d(0, 0.05, 0))
-    neck = UsdGeom.Cylinder.Define(stage, "/World/Geo/Bust/Neck")
-    neck.CreateRadiusAttr(0.25)
-    neck.CreateHeightAttr(0.6)
-    neck.CreateAxisAttr("Y")
-    neck.AddTranslateOp().Set(Gf.Vec3d(0, 0.4, 0))
+    base = _upright_cylinder(stage, "/World/Geo/Turntable", radius=1.2, height=0.1, y=0.05)
+    _upright_cylinder(stage, "/World/Geo/Bust/Neck", radius=0.25, height=0.6, y=0.4)
     head = UsdGeom.Sphere.Define(stage, "/World/Geo/Bust/Head")
     head.CreateRadiusAttr(0.5)
     head.AddTranslateOp().Set(Gf.Vec3d(0, 1.1, 0))
@@ -255,16 +257,8 @@ def _product_shot(stage):
     floor.CreateFaceVertexCountsAttr([4])
     floor.CreateFaceVertexIndicesAttr([0, 1, 2, 3])
     floor.CreateExtentAttr([Gf.Vec3f(-s, 0, -s), Gf.Vec3f(s, 0, s)])
-    bottle = UsdGeom.Cylinder.Define(stage, "/World/Geo/Bottle/Body")
-    bottle.CreateRadiusAttr(0.35)
-    bottle.CreateHeightAttr(1.2)
-    bottle.CreateAxisAttr("Y")
-    bottle.AddTranslateOp().Set(Gf.Vec3d(0, 0.6, 0))
-    cap = UsdGeom.Cylinder.Define(stage, "/World/Geo/Bottle/Cap")
-    cap.CreateRadiusAttr(0.15)
-    cap.CreateHeightAttr(0.25)
-    cap.CreateAxisAttr("Y")
-    cap.AddTranslateOp().Set(Gf.Vec3d(0, 1.325, 0))
+    bottle = _upright_cylinder(stage, "/World/Geo/Bottle/Body", radius=0.35, height=1.2, y=0.6)
+    cap = _upright_cylinder(stage, "/World/Geo/Bottle/Cap", radius=0.15, height=0.25, y=1.325)
     _bind(floor, sweep)
     _bind(bottle, ceramic)
     _bind(cap, chrome)

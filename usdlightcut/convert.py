@@ -319,11 +319,10 @@ def _animation(rgb, result: CutResult, source, weights) -> dict | None:
 
 def _profile_dome_factor(profile, source) -> np.ndarray:
     """Per channel: the dome's light as ``profile``'s renderer shows it, over the spec's."""
-    from usdlightcut.stage import blackbody_rgb
+    from usdlightcut.pipeline import dome_scale
 
     spec = np.asarray(source.radiance_scale, np.float64)
-    shown = profile.dome_scale(source.intensity, source.exposure, source.color,
-                               None if source.color_temperature is None else blackbody_rgb(source.color_temperature))
+    shown = dome_scale(profile, source)
     return np.where(spec > 0, shown / np.where(spec > 0, spec, 1.0), 0.0)
 
 

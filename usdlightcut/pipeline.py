@@ -554,6 +554,90 @@ def _dome_share(stage, source, time, profile=None) -> tuple[float, float]:
     return shares[0], shares[1]
 
 
+@dataclass
+class ComposedRig:
+    """A rig layer sublayered over its source stage, as a renderer composes them (:func:`compose_rig`)."""
+
+    rig_path: str
+    source: object  #: the source stage's dome, :class:`usdlightcut.stage.DomeSource`
+    stage: object  #: the source stage
+    composed: object  #: rig over source
+    time: object  #: the time code the dome is read at
+    profile: object  #: :class:`usdlightcut.profiles.Profile`
+    diffuse: list  #: the rig's lights on diffuse surfaces (``_rendered_lights``)
+    specular: list  #: and on glossy ones
+    dome_diffuse: float  #: what of the dome still lights beside the rig (``_dome_share``)
+    dome_specular: float
+    source_diffuse: float  #: the dome's multipliers in the source stage, as the renderer reads them
+    source_specular: float
+
+    @property
+    def dome_scale(self):
+        """The RGB factor the renderer puts on the dome's texture."""
+        return dome_scale(self.profile, self.source)
+
+
+def dome_scale(profile, source):
+    """``profile``'s factor on the texture of the dome ``source`` (intensity, exposure, colour, temperature)."""
+    from usdlightcut.stage import blackbody_rgb
+
+    temperature = None if source.color_temperature is None else blackbody_rgb(source.color_temperature)
+    return profile.dome_scale(source.intensity, source.exposure, source.color, temperature)
+
+
+def compose_rig(stage_path: str, rig_path: str | None, *, dome: str | None = None, time: float | None = None,
+                profile: str = "usd") -> ComposedRig:
+    """
+    Open ``stage_path`` and the rig layer ``rig_path`` (default
+    ``<stage>.lightcut.usda``), sublayer the rig over the stage and read
+    the rig's lights and what of the dome still lights, as ``profile``'s
+    renderer does. The one way :func:`evaluate_rig` and the render check
+    read a rig.
+
+    Raises
+    ------
+    BadInputError
+        A missing or unreadable stage or rig, an unknown profile, a rig
+        without DistantLights beside the dome.
+    """
+    from pxr import Sdf, Tf, Usd
+
+    from usdlightcut.convert import default_output_path
+    from usdlightcut.errors import require_file
+    from usdlightcut.profiles import profile_named
+    from usdlightcut.stage import default_time, open_stage, read_dome
+    from usdlightcut.writers import rig_scope_path
+
+    try:
+        renderer = profile_named(profile)
+    except ValueError as error:
+        raise BadInputError(str(error)) from None
+    require_file(stage_path, "stage")
+    rig_path = rig_path or default_output_path(stage_path)
+    require_file(rig_path, "rig layer")
+    try:
+        rig_layer = Sdf.Layer.FindOrOpen(rig_path)
+    except Tf.ErrorException:
+        rig_layer = None
+    if rig_layer is None:  # a bad sublayer is only a warning to USD: refuse it here
+        raise BadInputError(f"cannot open rig layer {rig_path!r}")
+    stage = open_stage(stage_path)
+    source = read_dome(stage, dome, time)
+    when = default_time(stage) if source.time is None else Usd.TimeCode(source.time)
+    root = Sdf.Layer.CreateAnonymous(".usda")
+    root.subLayerPaths.append(os.path.abspath(rig_path))
+    root.subLayerPaths.append(stage.GetRootLayer().identifier)
+    composed = Usd.Stage.Open(root)  # both layers are known to open
+    diffuse, specular = _rendered_lights(composed, rig_scope_path(source.path), when, renderer)
+    if not diffuse and not specular:
+        raise BadInputError(f"{rig_path!r} has no DistantLights under {rig_scope_path(source.path)}")
+    dome_diffuse, dome_specular = _dome_share(composed, source, when, renderer)
+    source_diffuse, source_specular = ((source.diffuse, source.specular) if renderer.dome_multipliers
+                                       else (1.0, 1.0))
+    return ComposedRig(rig_path, source, stage, composed, when, renderer, diffuse, specular,
+                       dome_diffuse, dome_specular, source_diffuse, source_specular)
+
+
 def _divided(lights: list, factor: float) -> list:
     from dataclasses import replace
 
@@ -584,53 +668,19 @@ def evaluate_rig(
     ``profile``: read the rig, and the dome, as that renderer does
     (:mod:`usdlightcut.profiles`; default the UsdLux spec).
     """
-    from pxr import Sdf, Tf, Usd
-
-    from usdlightcut.convert import default_output_path, load_environment
-    from usdlightcut.errors import require_file
+    from usdlightcut.convert import load_environment
     from usdlightcut.evaluate import EFFECTS, GLOSSY_ROUGHNESS, DomeReference
-    from usdlightcut.stage import default_time, open_stage, read_dome
-    from usdlightcut.writers import rig_scope_path
 
-    from usdlightcut.profiles import profile_named
-    from usdlightcut.stage import blackbody_rgb
-
-    try:
-        renderer = profile_named(profile)
-    except ValueError as error:
-        raise BadInputError(str(error)) from None
     effects = EFFECTS if effects is None else tuple(effects)
     unknown = sorted(set(effects) - set(EFFECTS))
     if unknown:
         raise BadInputError(f"unknown effect {unknown[0]!r}; choose from {', '.join(EFFECTS)}")
-    require_file(stage_path, "stage")
-    rig_path = rig_path or default_output_path(stage_path)
-    require_file(rig_path, "rig layer")
-    try:
-        rig_layer = Sdf.Layer.FindOrOpen(rig_path)
-    except Tf.ErrorException:
-        rig_layer = None
-    if rig_layer is None:  # a bad sublayer is only a warning to USD: refuse it here
-        raise BadInputError(f"cannot open rig layer {rig_path!r}")
-    stage = open_stage(stage_path)
-    source = read_dome(stage, dome, time)
-    time = default_time(stage) if source.time is None else Usd.TimeCode(source.time)
-    root = Sdf.Layer.CreateAnonymous(".usda")
-    root.subLayerPaths.append(os.path.abspath(rig_path))
-    root.subLayerPaths.append(stage.GetRootLayer().identifier)
-    composed = Usd.Stage.Open(root)  # both layers are known to open
-    diffuse, specular = _rendered_lights(composed, rig_scope_path(source.path), time, renderer)
-    if not diffuse and not specular:
-        raise BadInputError(f"{rig_path!r} has no DistantLights under {rig_scope_path(source.path)}")
-    dome_diffuse, dome_specular = _dome_share(composed, source, time, renderer)
-    # What the dome gave in the source stage, as the renderer reads it.
-    source_diffuse, source_specular = ((source.diffuse, source.specular) if renderer.dome_multipliers
-                                       else (1.0, 1.0))
+    rig = compose_rig(stage_path, rig_path, dome=dome, time=time, profile=profile)
+    source = rig.source
     environment = load_environment(source, bad_texels=bad_texels, colorspace=colorspace)
     reference = DomeReference(
         environment.texture.rgb,
-        scale=renderer.dome_scale(source.intensity, source.exposure, source.color,
-                                  None if source.color_temperature is None else blackbody_rgb(source.color_temperature)),
+        scale=rig.dome_scale,
         rotation=source.rotation,
         luminance_weights=environment.color_space[1],
         up=world_up(source.up_axis),
@@ -639,12 +689,12 @@ def evaluate_rig(
     )
     # Relative to what the dome gave in the source stage.
     report = reference.evaluate(
-        _divided(diffuse, source_diffuse),
-        specular_lights=_divided(specular, source_specular),
-        dome_diffuse=dome_diffuse / source_diffuse if source_diffuse > 0 else 0.0,
-        dome_specular=dome_specular / source_specular if source_specular > 0 else 0.0,
+        _divided(rig.diffuse, rig.source_diffuse),
+        specular_lights=_divided(rig.specular, rig.source_specular),
+        dome_diffuse=rig.dome_diffuse / rig.source_diffuse if rig.source_diffuse > 0 else 0.0,
+        dome_specular=rig.dome_specular / rig.source_specular if rig.source_specular > 0 else 0.0,
     )
-    report["rig"] = rig_path
+    report["rig"] = rig.rig_path
     report["dome"] = source.path
-    report["profile"] = renderer.name
+    report["profile"] = rig.profile.name
     return report

@@ -50,7 +50,6 @@ Result: ``relRMSE = RMS(Y_rig − Y_dome) / RMS(Y_dome)`` over the pixels
 from __future__ import annotations
 
 import math
-import os
 from time import perf_counter
 
 import numpy as np
@@ -352,46 +351,18 @@ def render_check(
 
         check_output(images, "png", force=force)
         _pillow()
-    from pxr import Sdf, Tf, Usd
+    from usdlightcut.convert import load_environment
+    from usdlightcut.pipeline import compose_rig, world_up
 
-    from usdlightcut.convert import default_output_path, load_environment
-    from usdlightcut.errors import require_file
-    from usdlightcut.pipeline import _dome_share, _rendered_lights, world_up
-    from usdlightcut.profiles import profile_named
-    from usdlightcut.stage import blackbody_rgb, default_time, open_stage, read_dome
-    from usdlightcut.writers import rig_scope_path
-
-    try:
-        renderer = profile_named(profile)
-    except ValueError as error:
-        raise BadInputError(str(error)) from None
-    require_file(stage_path, "stage")
-    rig_path = rig_path or default_output_path(stage_path)
-    require_file(rig_path, "rig layer")
-    try:
-        rig_layer = Sdf.Layer.FindOrOpen(rig_path)
-    except Tf.ErrorException:
-        rig_layer = None
-    if rig_layer is None:
-        raise BadInputError(f"cannot open rig layer {rig_path!r}")
     seconds = {}
     start = perf_counter()
-    stage = open_stage(stage_path)
-    source = read_dome(stage, dome)
-    time = default_time(stage) if source.time is None else Usd.TimeCode(source.time)
-    root = Sdf.Layer.CreateAnonymous(".usda")
-    root.subLayerPaths.append(os.path.abspath(rig_path))
-    root.subLayerPaths.append(stage.GetRootLayer().identifier)
-    composed = Usd.Stage.Open(root)
-    lights, _ = _rendered_lights(composed, rig_scope_path(source.path), time, renderer)
+    rig = compose_rig(stage_path, rig_path, dome=dome, profile=profile)
+    stage, source, time, renderer, lights = rig.stage, rig.source, rig.time, rig.profile, rig.diffuse
     if not lights:
-        raise BadInputError(f"{rig_path!r} has no DistantLights that light diffuse surfaces")
-    dome_diffuse, _ = _dome_share(composed, source, time, renderer)
-    # The dome of the source stage on diffuse surfaces, as the renderer reads it.
-    source_diffuse = source.diffuse if renderer.dome_multipliers else 1.0
+        raise BadInputError(f"{rig.rig_path!r} has no DistantLights that light diffuse surfaces")
+    dome_diffuse, source_diffuse = rig.dome_diffuse, rig.source_diffuse
     environment = load_environment(source)
-    scale = renderer.dome_scale(source.intensity, source.exposure, source.color,
-                                None if source.color_temperature is None else blackbody_rgb(source.color_temperature))
+    scale = rig.dome_scale
     texels = envmap_rows(np.maximum(environment.texture.rgb, 0.0) * scale.astype(np.float32))
     shapes, skipped, bounds, flat = _shapes(stage, time)
     if not shapes:
@@ -441,7 +412,7 @@ def render_check(
     comparison = _compared(dome_image, rig_image, dome_noise, rig_noise, mask)
     report = {
         "stage": stage_path,
-        "rig": rig_path,
+        "rig": rig.rig_path,
         "profile": renderer.name,
         "resolution": resolution,
         "spp": 2 * half,
