@@ -1,11 +1,12 @@
 """
 A 16K×8K environment end to end: time and peak memory.
 
-    python benchmarks/bench_16k.py [--width 16384] [-n 64]
+    python benchmarks/bench_16k.py [--width 16384] [-n 64|auto]
 
 Writes a 16384×8192 float RGB EXR (a sky gradient with a 0.5° sun of 1e6,
 ZIP compressed) and a stage whose dome uses it into a temporary folder,
-then runs ``usdlightcut STAGE -n N --json`` in a child process and reports
+then runs ``usdlightcut STAGE -n N --json`` (``-n auto``: the error budget,
+for a stage without geometry: diffuse and shadows) in a child process and reports
 its wall time, its steps, and its peak resident memory (``ru_maxrss`` of
 the child) against the decoded float32 image (W·H·3·4 bytes).
 Target: peak ≤ 4× the decoded image.
@@ -44,7 +45,7 @@ def write_map(path: str, width: int) -> None:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[1])
     parser.add_argument("--width", type=int, default=16384)
-    parser.add_argument("-n", type=int, default=64)
+    parser.add_argument("-n", default="64", help="a number of lights or auto")
     args = parser.parse_args(argv)
     with tempfile.TemporaryDirectory() as folder:
         texture = os.path.join(folder, "sky16k.exr")
@@ -75,6 +76,11 @@ def main(argv=None) -> int:
         print(f"decoded float32 image {decoded / 2**30:.2f} GiB; peak RSS {peak / 2**30:.2f} GiB "
               f"= {peak / decoded:.2f}x (target <= 4x): {'met' if peak <= 4 * decoded else 'NOT met'}")
         print(f"energy captured {report['energyCaptured']:.9f}, {report['lights']} lights")
+        if report.get("budget"):
+            budget = report["budget"]
+            print(f"budget: N={budget['n']} for {100 * budget['tolerance']:g}%, "
+                  + ", ".join(f"{effect} {100 * error:.3g}%" for effect, error in budget["errors"].items())
+                  + f"; tried {' '.join(str(step['n']) for step in budget['steps'])}")
     return 0
 
 

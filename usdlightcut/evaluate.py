@@ -47,7 +47,7 @@ import math
 
 import numpy as np
 
-from usdlightcut.projection.latlong import block_sums, row_solid_angles
+from usdlightcut.projection.latlong import block_sums, coarser_block_sums, row_solid_angles
 from usdlightcut.projection.sphere import fibonacci_sphere
 from usdlightcut.refit import block_size, cap_irradiance, moment_irradiance
 from usdlightcut.rig import DistantLight
@@ -69,6 +69,7 @@ __all__ = [
     "lights_shadow",
     "dome_samples_for_error",
     "DomeReference",
+    "BlockSums",
     "evaluate_lights",
 ]
 
@@ -106,17 +107,46 @@ def sphere_normals(count: int) -> np.ndarray:
     return fibonacci_sphere(count)
 
 
-def _blocks(rgb: np.ndarray, scale: np.ndarray, block: int) -> tuple[np.ndarray, np.ndarray]:
+class BlockSums:
+    """
+    The :func:`usdlightcut.projection.block_sums` of one map at any block
+    size, each computed once, and a coarser one from a finer one
+    (:func:`usdlightcut.projection.coarser_block_sums`) instead of another
+    pass over the texels: the truths of every effect, and their quarter-block
+    checks, share one pass at the finest block.
+    """
+
+    def __init__(self, rgb: np.ndarray):
+        self.rgb = rgb
+        self._sums: dict[int, tuple] = {}
+
+    def __call__(self, block: int) -> tuple[np.ndarray, np.ndarray]:
+        if block not in self._sums:
+            finer = [b for b in self._sums if b < block and block % b == 0 and (block // b) & (block // b - 1) == 0]
+            if finer:
+                b = max(finer)
+                energy, moment, rows, columns = self._sums[b]
+                while b < block:
+                    energy, moment, rows, columns = coarser_block_sums(energy, moment, rows, columns)
+                    b *= 2
+            else:
+                height, width = self.rgb.shape[:2]
+                energy, moment = block_sums(self.rgb, row_solid_angles(height, width), block)
+                rows, columns = -(-height // block), -(-width // block)
+            self._sums[block] = (energy, moment, rows, columns)
+        return self._sums[block][:2]
+
+
+def _blocks(rgb: np.ndarray, scale: np.ndarray, block: int, sums: BlockSums | None = None):
     """RGB energy ``(B, 3)`` and per-channel vector irradiance ``(B, 3, 3)`` of k×k blocks."""
-    height, width = rgb.shape[:2]
-    energy, moment = block_sums(rgb, row_solid_angles(height, width), block)
+    energy, moment = (sums or BlockSums(rgb))(block)
     return energy * scale, moment * scale[None, :, None]
 
 
-def _point_blocks(rgb, scale, rotation, luminance_weights, cells) -> tuple[np.ndarray, np.ndarray]:
+def _point_blocks(rgb, scale, rotation, luminance_weights, cells, sums=None) -> tuple[np.ndarray, np.ndarray]:
     """Blocks as points: world direction of the luminance centroid, RGB energy; empty blocks dropped."""
     height, width = rgb.shape[:2]
-    energy, moment = _blocks(rgb, scale, block_size(height, width, cells))
+    energy, moment = _blocks(rgb, scale, block_size(height, width, cells), sums)
     keep = energy @ luminance_weights > 0
     centroid = np.einsum("bck,c->bk", moment[keep], luminance_weights)
     length = np.linalg.norm(centroid, axis=1, keepdims=True)
@@ -132,6 +162,7 @@ def environment_irradiance(
     rotation: np.ndarray | None = None,
     block: int = 1,
     single: bool = False,
+    sums: BlockSums | None = None,
 ) -> tuple[np.ndarray, float]:
     """
     Irradiance ``E(n) = ∫ L(ω) max(0, n·ω) dω`` of a latlong environment.
@@ -151,6 +182,8 @@ def environment_irradiance(
     single
         float32 products summed in float64 (relative rounding about 1e-7,
         far below a block's aggregation error; half the time).
+    sums
+        The map's :class:`BlockSums`, when it has them.
 
     Returns
     -------
@@ -169,7 +202,7 @@ def environment_irradiance(
     scale = np.ones(3) if scale is None else np.asarray(scale, np.float64)
     rotation = np.eye(3) if rotation is None else np.asarray(rotation, np.float64)
     block = max(1, int(block))
-    _, moment = _blocks(rgb, scale, block)
+    _, moment = _blocks(rgb, scale, block, sums)
     normals_local = np.asarray(normals, np.float64) @ rotation  # n·(R m) = (Rᵀn)·m
     result = moment_irradiance(normals_local, moment, single=single)
     block_angle = block * math.pi / rgb.shape[0]
@@ -332,9 +365,10 @@ def _reflected(normals, views, directions, energies, alpha) -> np.ndarray:
     return result
 
 
-def environment_glossy(rgb, normals, views, alpha, *, scale, rotation, luminance_weights, cells=GLOSSY_CELLS):
+def environment_glossy(rgb, normals, views, alpha, *, scale, rotation, luminance_weights, cells=GLOSSY_CELLS,
+                       sums=None):
     """Radiance reflected by the GGX BRDF of roughness ``alpha`` under the dome (RGB, per configuration)."""
-    directions, energies = _point_blocks(rgb, scale, rotation, luminance_weights, cells)
+    directions, energies = _point_blocks(rgb, scale, rotation, luminance_weights, cells, sums)
     return _reflected(normals, views, directions, energies, alpha)
 
 
@@ -377,9 +411,9 @@ def _shadowed_irradiance(points, up, centre, directions, energies) -> np.ndarray
     return result
 
 
-def environment_shadow(rgb, points, up, centre, *, scale, rotation, luminance_weights, cells=SHADOW_CELLS):
+def environment_shadow(rgb, points, up, centre, *, scale, rotation, luminance_weights, cells=SHADOW_CELLS, sums=None):
     """Ground irradiance under the dome with the sphere's shadow (RGB per point)."""
-    directions, energies = _point_blocks(rgb, scale, rotation, luminance_weights, cells)
+    directions, energies = _point_blocks(rgb, scale, rotation, luminance_weights, cells, sums)
     return _shadowed_irradiance(points, up, centre, directions, energies)
 
 
@@ -392,9 +426,9 @@ def lights_shadow(lights, points, up, centre, *, samples=CONE_SAMPLES):
 # --- render cost ----------------------------------------------------------
 
 
-def _sampling_moments(rgb, normals, *, scale, rotation, luminance_weights, cells=DIFFUSE_CELLS):
+def _sampling_moments(rgb, normals, *, scale, rotation, luminance_weights, cells=DIFFUSE_CELLS, sums=None):
     """Per normal: E(n) and W·∫ Y max(0, n·ω)² dω, the two moments of the dome estimator."""
-    directions, energies = _point_blocks(rgb, scale, rotation, luminance_weights, cells)
+    directions, energies = _point_blocks(rgb, scale, rotation, luminance_weights, cells, sums)
     luminance = energies @ luminance_weights
     cosine = np.maximum(normals @ directions.T, 0.0)
     return cosine @ luminance, float(luminance.sum()) * ((cosine * cosine) @ luminance)
@@ -492,21 +526,28 @@ class DomeReference:
         self.weights = np.asarray(luminance_weights, np.float64)
         scale = np.asarray(scale, np.float64)
         rotation = np.asarray(rotation, np.float64)
-        kw = dict(scale=scale, rotation=rotation, luminance_weights=self.weights)
         height, width = rgb.shape[:2]
+        fraction = blocks if isinstance(blocks, dict) else dict.fromkeys(EFFECTS, blocks)
+        fraction = {effect: float(fraction.get(effect, 1.0)) for effect in EFFECTS}
+        # One pass over the texels at the finest block any truth needs; the rest are sums of those.
+        sums = BlockSums(rgb)
+        cells = {"diffuse": DIFFUSE_CELLS, "glossy": GLOSSY_CELLS, "shadow": SHADOW_CELLS}
+        finest = min(block_size(height, width, int(cells[effect] * fraction[effect])) for effect in self.effects) \
+            if self.effects else None
+        if finest is not None:
+            sums(finest)
+        kw = dict(scale=scale, rotation=rotation, luminance_weights=self.weights, sums=sums)
         # In float64 from the texels: the energy ratio is checked to 1e-6.
         totals = row_solid_angles(height, width) @ rgb.sum(axis=1, dtype=np.float64)
         self.energy = float(totals @ (scale * self.weights))
         self.aggregation: dict = {}
-        fraction = blocks if isinstance(blocks, dict) else dict.fromkeys(EFFECTS, blocks)
-        fraction = {effect: float(fraction.get(effect, 1.0)) for effect in EFFECTS}
         if "diffuse" in self.effects:
             self.normals = sphere_normals(DIFFUSE_NORMALS)
             block = block_size(height, width, int(DIFFUSE_CELLS * fraction["diffuse"]))
             self.diffuse, bound = environment_irradiance(rgb, self.normals, scale=scale, rotation=rotation, block=block,
-                                                         single=True)
+                                                         single=True, sums=sums)
             coarse, _ = environment_irradiance(rgb, self.normals, scale=scale, rotation=rotation, block=2 * block,
-                                               single=True)
+                                               single=True, sums=sums)
             rms = float(np.sqrt(np.mean((self.diffuse @ self.weights) ** 2)))
             self.aggregation["diffuse"] = {
                 "quarterBlocksChange": irradiance_error(self.diffuse, coarse)["relRMS"],

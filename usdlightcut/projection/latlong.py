@@ -38,6 +38,7 @@ __all__ = [
     "column_azimuths",
     "row_polar_centres",
     "block_sums",
+    "coarser_block_sums",
 ]
 
 
@@ -169,6 +170,32 @@ def texel_directions(height: int, width: int) -> np.ndarray:
     v = (np.arange(height, dtype=np.float64) + 0.5) / height
     u = (np.arange(width, dtype=np.float64) + 0.5) / width
     return uv_to_direction(u[None, :], v[:, None])
+
+
+def coarser_block_sums(energy: np.ndarray, moment: np.ndarray, rows: int, columns: int):
+    """
+    The :func:`block_sums` of blocks twice as large, from those of a
+    ``rows × columns`` grid of blocks (a 2×2 group of blocks covers the same
+    texels as one block of twice the side; a missing half at the edge is
+    empty). Returns ``(energy, moment, rows, columns)`` of the coarser grid.
+
+    Examples
+    --------
+    >>> rgb, dw = np.random.default_rng(1).random((10, 22, 3)), row_solid_angles(10, 22)
+    >>> fine = block_sums(rgb, dw, 2)
+    >>> energy, moment, rows, columns = coarser_block_sums(*fine, 5, 11)
+    >>> coarse = block_sums(rgb, dw, 4)
+    >>> (rows, columns), bool(np.allclose(energy, coarse[0])), bool(np.allclose(moment, coarse[1]))
+    ((3, 6), True, True)
+    """
+    channels = energy.shape[1]
+    rows2, columns2 = -(-rows // 2), -(-columns // 2)
+    pad = ((0, 2 * rows2 - rows), (0, 2 * columns2 - columns))
+    e = np.pad(energy.reshape(rows, columns, channels), pad + ((0, 0),))
+    m = np.pad(moment.reshape(rows, columns, channels, 3), pad + ((0, 0), (0, 0)))
+    e = e.reshape(rows2, 2, columns2, 2, channels).sum(axis=(1, 3))
+    m = m.reshape(rows2, 2, columns2, 2, channels, 3).sum(axis=(1, 3))
+    return e.reshape(rows2 * columns2, channels), m.reshape(rows2 * columns2, channels, 3), rows2, columns2
 
 
 def block_sums(rgb: np.ndarray, row_weights: np.ndarray, block: int) -> tuple[np.ndarray, np.ndarray]:
