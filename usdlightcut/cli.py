@@ -288,14 +288,19 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message} (see --help)\n")
 
 
+def _rig_arguments(parser: argparse.ArgumentParser, stage_help: str) -> None:
+    """STAGE, [RIG] and --dome: how ``check``, ``evaluate`` and ``render-check`` name a rig and its dome."""
+    parser.add_argument("stage", help=stage_help)
+    parser.add_argument("rig", nargs="?", help="the rig layer (default: STAGE with .lightcut.usda)")
+    parser.add_argument("--dome", metavar="PATH", help="prim path of the dome")
+
+
 def _check_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog="usdlightcut check",
         description="Is the rig up to date with the dome? Exit 0 up to date, 3 stale (or missing), 2 bad input.",
     )
-    parser.add_argument("stage", help="the source stage")
-    parser.add_argument("rig", nargs="?", help="the rig layer (default: STAGE with .lightcut.usda)")
-    parser.add_argument("--dome", metavar="PATH", help="prim path of the dome")
+    _rig_arguments(parser, "the source stage")
     parser.add_argument("-n", type=_light_count, metavar="N", help="also require this N (or auto)")
     parser.add_argument("--tolerance", type=_tolerance, metavar="TOL", help="also require an automatic N at this tolerance")
     parser.add_argument("--method", choices=list(METHODS), help="also require this method")
@@ -459,9 +464,7 @@ def _evaluate_parser() -> argparse.ArgumentParser:
         description="Measure a rig layer (any rig of DistantLights beside the dome) against the dome: "
         "diffuse, glossy and shadow error, energy and render cost. Exit 0, or 2 bad input.",
     )
-    parser.add_argument("stage", help="the source stage with the dome")
-    parser.add_argument("rig", nargs="?", help="the rig layer (default: STAGE with .lightcut.usda)")
-    parser.add_argument("--dome", metavar="PATH", help="prim path of the dome")
+    _rig_arguments(parser, "the source stage with the dome")
     parser.add_argument("--effects", type=_effects, default=None, metavar="EFFECTS",
                         help="comma-separated: diffuse,glossy,shadow (default all)")
     parser.add_argument("--time", type=_float, metavar="T", help="read the dome at time code T, as the rig was made")
@@ -495,9 +498,7 @@ def _render_check_parser() -> argparse.ArgumentParser:
         description="Render the stage lit by its dome and lit by the rig with Mitsuba 3 (the render extra) "
         "and compare the images. Exit 0, or 2 bad input (Mitsuba missing included).",
     )
-    parser.add_argument("stage", help="the source stage with the dome and some geometry")
-    parser.add_argument("rig", nargs="?", help="the rig layer (default: STAGE with .lightcut.usda)")
-    parser.add_argument("--dome", metavar="PATH", help="prim path of the dome")
+    _rig_arguments(parser, "the source stage with the dome and some geometry")
     parser.add_argument("--resolution", type=_positive_int, default=64, metavar="PX", help="image size (default 64)")
     parser.add_argument("--spp", type=_positive_int, default=2048, metavar="S",
                         help="samples per pixel of each image (default 2048)")

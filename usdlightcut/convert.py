@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+from functools import partial
 from time import perf_counter
 from dataclasses import dataclass, field
 
@@ -536,11 +537,12 @@ def _checked_budget(n, tolerance, max_n) -> tuple[int | str, float | None, int |
 BUDGET_BLOCKS = {"diffuse": 0.25, "glossy": 0.25, "shadow": 1.0}
 
 
-def _auto_cut(environment, source, plan, *, tolerance, max_n, method, angle, table, progress):
+def _auto_cut(environment, source, plan, cut_at, *, tolerance, max_n, method, table, progress):
     """
     ``-n auto``: the first N of the ladder whose rig meets ``tolerance`` on
     the effects of ``plan``, refining one cut and against one computation of
-    the dome's truth (:mod:`usdlightcut.budget`). Returns the chosen rig,
+    the dome's truth (:mod:`usdlightcut.budget`); ``cut_at(n, **options)``
+    is the conversion's :func:`cut_environment`. Returns the chosen rig,
     the budget's report and timings.
     """
     from usdlightcut.budget import AUTO_LADDER, effect_errors, smallest_n
@@ -570,9 +572,7 @@ def _auto_cut(environment, source, plan, *, tolerance, max_n, method, angle, tab
     targets: dict = {}
 
     def measure(count: int):
-        cut = cut_environment(rgb, count, scale=source.radiance_scale, rotation=source.rotation, method=method,
-                              angle=angle, table=table, luminance_weights=weights, regions=sampler.regions(count),
-                              fit_targets=targets)
+        cut = cut_at(count, regions=sampler.regions(count), fit_targets=targets)
         if reference is None:  # nothing the lights carry is seen: any N is exact
             return {}, cut
         start = perf_counter()
@@ -789,10 +789,13 @@ def convert(
     start = perf_counter()
     table = energy_table(texture.rgb, source.radiance_scale, weights)
     timings["energy table"] = perf_counter() - start
+    # The one cut of this dome, at any N: the budget's, the fixed N's and the LOD variants'.
+    cut_at = partial(cut_environment, texture.rgb, scale=source.radiance_scale, rotation=source.rotation,
+                     method=method, angle=angle, table=table, luminance_weights=weights)
     budget = None
     if n == "auto":
         result, budget, budget_timings = _auto_cut(
-            environment, source, plan, tolerance=tolerance, max_n=max_n, method=method, angle=angle, table=table,
+            environment, source, plan, cut_at, tolerance=tolerance, max_n=max_n, method=method, table=table,
             progress=progress,
         )
         timings.update(budget_timings)
@@ -808,16 +811,7 @@ def convert(
                             f"has {worst}; {hint}")
     else:
         with progress.step(f"cutting into {n} regions"):
-            result = cut_environment(
-                texture.rgb,
-                n,
-                scale=source.radiance_scale,
-                rotation=source.rotation,
-                method=method,
-                angle=angle,
-                table=table,
-                luminance_weights=weights,
-            )
+            result = cut_at(n)
         timings.update({key: value for key, value in result.timings.items() if key != "energy table"})
     if not result.total_energy > 0:
         raise BadInputError(
@@ -842,7 +836,7 @@ def convert(
                            **({"budget": plan.signature()} if budget is not None or dome_mode_rule == "auto"
                               else {})},
             bad_texels=bad_texels, digest=digest, color_space=(space, weights, space_source),
-            animation=_animation(texture.rgb, result, source, weights), profile=renderer,
+            animation=_animation(texture.rgb, result, source, weights), profile=renderer, cut_at=cut_at,
             output=output, wrapper=wrapper, maxscript=maxscript, radius=radius,
             multiplier=multiplier, json_path=json_path, preview=preview,
             preview_width=preview_width, steps=steps,
@@ -877,7 +871,7 @@ def convert(
 
 def _write_outputs(
     stage, stage_path, source, texture, result, table, *, n, method, angle, dome_mode, variants, budget_record,
-    bad_texels, digest, color_space, animation, profile,
+    bad_texels, digest, color_space, animation, profile, cut_at,
     output, wrapper, maxscript, radius, multiplier, json_path, preview, preview_width, steps,
 ) -> None:
     """Every output of :func:`convert`, each written whole or not at all."""
@@ -935,10 +929,7 @@ def _write_outputs(
     if variants:
         lod = {}
         for count in variants:
-            cut = result if count == n else cut_environment(
-                texture.rgb, count, scale=source.radiance_scale, rotation=source.rotation,
-                method=method, angle=angle, table=table, luminance_weights=color_space[1],
-            )
+            cut = result if count == n else cut_at(count)
             lod[f"n{count}"] = (_as_read_by(profile, cut.lights, source), provenance(count, cut))
     layer = build_rig_layer(
         source.path,
