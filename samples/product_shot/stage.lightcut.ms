@@ -41,7 +41,7 @@
         usdlightcutLight rigLayer "usdlightcut_Sky_light_013" [546.7535,-623.8078,558.502] (color 255 220.85 169.4324) 0.4294853 1000 "7.245" "1.349268 1.168572 0.8965084"
         usdlightcutLight rigLayer "usdlightcut_Sky_light_014" [526.6785,-727.81,439.2065] (color 255 220.5021 168.5685) 0.3890396 1000 "7.245" "1.222204 1.056857 0.8079414"
         usdlightcutLight rigLayer "usdlightcut_Sky_light_015" [229.1385,-855.5095,464.3264] (color 255 225.1842 182.1813) 0.3364669 1000 "7.245" "1.057042 0.9334473 0.755189"
-        usdlightcutLight rigLayer "usdlightcut_Sky_light_016" [639.7196,-620.127,454.094] (color 255 222.594 174.1084) 0.2910777 1000 "7.245" "0.9144477 0.7982374 0.6243649"
+        usdlightcutLight rigLayer "usdlightcut_Sky_light_016" [639.7196,-620.127,454.094] (color 255 222.594 174.1084) 0.2910777 1000 "7.245" "0.9144477 0.7982374 0.6243648"
         usdlightcutLight rigLayer "usdlightcut_Sky_light_017" [186.9991,-676.7419,712.0757] (color 255 223.5121 176.457) 0.2659993 1000 "7.245" "0.8356615 0.7324723 0.5782679"
         usdlightcutLight rigLayer "usdlightcut_Sky_light_018" [41.90961,388.92,920.3178] (color 255 254.1402 253.1341) 0.2217939 1000 "7.245" "0.696786 0.6944367 0.6916875"
         usdlightcutLight rigLayer "usdlightcut_Sky_light_019" [-419.2704,-725.3975,-545.9037] (color 247.897 250.1799 255) 0.09370718 1000 "7.245" "0.2861896 0.2888251 0.2943898"
