@@ -19,7 +19,7 @@ four ways of making N DistantLights:
     no energy is lost), a point light at colour-hdri's centroid texel with
     E⊥ = Σ L·Δω over the region (its own ``colour`` is a plain texel sum).
 
-Each rig is measured against one :class:`usdlightcut.evaluate.DomeReference`
+Each rig is measured against one :class:`usdlightcut.evaluation.DomeReference`
 of the full-resolution map per sample (diffuse irradiance, GGX glossy at
 three roughnesses, a sphere's shadow, and the dome samples per shading point
 that give the same diffuse error), and its conversion is timed from the
@@ -57,10 +57,10 @@ from pathlib import Path
 import numpy as np
 
 from usdlightcut import DistantLight, cut_environment
-from usdlightcut.evaluate import GLOSSY_ROUGHNESS, DomeReference
-from usdlightcut.projection.latlong import row_solid_angles, uv_to_direction
-from usdlightcut.rig import Region
-from usdlightcut.sampling import BT709_LUMINANCE
+from usdlightcut.evaluation import GLOSSY_ROUGHNESS, DomeReference
+from usdlightcut.core.projection.latlong import row_solid_angles, uv_to_direction
+from usdlightcut.core.rig import Region
+from usdlightcut.core.colour import BT709_LUMINANCE
 from usdlightcut.texture import load_texture
 
 ROOT = Path(__file__).resolve().parents[1]

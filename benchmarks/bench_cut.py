@@ -14,7 +14,7 @@ compressed, the common case) to a temporary folder, then measures in one run:
 Prints each time and its ratio to the decode time (the median of
 ``--repeat`` runs each). Target: the median cut (``--method debevec2005``)
 ≤ 1× decode at every N. Then the default method, the cut plus the
-irradiance fit (:mod:`usdlightcut.refit`), for what its accuracy costs.
+irradiance fit (:mod:`usdlightcut.core.fit`), for what its accuracy costs.
 Ratios, not seconds, are the result: this machine is shared and noisy.
 """
 

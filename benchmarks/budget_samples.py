@@ -61,10 +61,11 @@ ROUGHNESS = (0.3, 0.5, 0.6, 0.7, 0.8)
 def _glossy_table() -> str:
     """Glossy relRMS of the default method's rigs at N = 64 and 256, per roughness r (α = r²)."""
     from usdlightcut import cut_environment
-    from usdlightcut.convert import load_environment
-    from usdlightcut.evaluate import DomeReference
-    from usdlightcut.pipeline import world_up
-    from usdlightcut.stage import open_stage, read_dome
+    from usdlightcut.environment import load_environment
+    from usdlightcut.evaluation import DomeReference
+    from usdlightcut.core.geometry import world_up
+    from usdlightcut.usd.dome import read_dome
+    from usdlightcut.usd.stage import open_stage
 
     header = "| map | N | " + " | ".join(f"r = {r:g} (α = {r * r:.2f})" for r in ROUGHNESS) + " |"
     rows = [header, "| --- | --- |" + " --- |" * len(ROUGHNESS)]

@@ -6,7 +6,7 @@ The render check on the three shared HDRIs: a diffuse sphere on a plane, dome-li
 Needs the ``render`` extra (``pip install ".[render]"``). For each of the
 courtyard, studio and sunset samples (a unit sphere resting on a ground
 plane, no materials): converts at ``-n`` with the default method into a
-temporary copy, then :func:`usdlightcut.render_check.render_check` renders
+temporary copy, then :func:`usdlightcut.render.render_check` renders
 the stage lit by the dome and lit by the rig and prints
 
 -   the image relRMSE (all geometry pixels, and the ground alone), with the
@@ -37,7 +37,7 @@ SAMPLES = os.path.join(HERE, "..", "samples")
 def main(argv=None) -> int:
     from usdlightcut import convert
     from usdlightcut.pipeline import evaluate_rig
-    from usdlightcut.render_check import mitsuba_available, render_check
+    from usdlightcut.render import mitsuba_available, render_check
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[1])
     parser.add_argument("--n", type=int, default=64)

@@ -29,7 +29,9 @@ import pytest
 
 from conftest import REPO, SAMPLES, reference_direction, reference_solid_angles
 from usdlightcut import cut_environment
-from usdlightcut.evaluate import (
+from usdlightcut.core.effects import EFFECTS
+from usdlightcut.evaluation import (
+    TRUTHS,
     DomeReference,
     environment_glossy,
     environment_irradiance,
@@ -39,9 +41,9 @@ from usdlightcut.evaluate import (
     lights_irradiance,
     sphere_normals,
 )
-from usdlightcut.refit import cap_irradiance
-from usdlightcut.rig import DistantLight, Region
-from usdlightcut.sampling import BT709_LUMINANCE
+from usdlightcut.core.irradiance import cap_irradiance
+from usdlightcut.core.rig import DistantLight, Region
+from usdlightcut.core.colour import BT709_LUMINANCE
 
 REFEREE = os.path.join(REPO, "..", "shared", "tools", "check_rig.py")
 UNIT = dict(scale=np.ones(3), rotation=np.eye(3), luminance_weights=BT709_LUMINANCE)
@@ -64,24 +66,27 @@ class TestEvaluatorClosedForms:
     def test_exact_distant_sources_have_no_error_in_any_effect(self):
         rgb, lights = point_sources()
         report = DomeReference(rgb, **UNIT).evaluate(lights)
-        assert report["energy"] == pytest.approx(1.0, abs=1e-12)
-        # float32 products in the diffuse truth: rounding, not error
-        assert report["diffuse"]["relRMS"] < 1e-6 and max(report["diffuse"]["relRMSrgb"]) < 1e-6
-        for error in report["glossy"].values():
-            assert error["relRMS"] < 1e-12
-        assert report["shadow"]["relRMS"] < 1e-12
+        assert report["energy"] == pytest.approx(1.0, abs=1e-13)  # measured 1.8e-15
+        # float32 products in the diffuse truth: rounding, not error (measured 3.2e-8, 3.9e-8 in a channel)
+        assert report["diffuse"]["relRMS"] < 1e-7 and max(report["diffuse"]["relRMSrgb"]) < 1e-7
+        for error in report["glossy"].values():  # float64 sums: measured 5e-15 at most
+            assert error["relRMS"] < 1e-13
+        assert report["shadow"]["relRMS"] < 1e-13  # measured 4e-16
 
     def test_a_wrong_rig_is_seen_as_wrong(self):
         rgb, lights = point_sources()
         moved = [DistantLight(-light.direction, light.illuminance, 0.0, light.region, 0.0) for light in lights]
         report = DomeReference(rgb, **UNIT).evaluate(moved)
-        assert report["energy"] == pytest.approx(1.0, abs=1e-12)
-        assert report["diffuse"]["relRMS"] > 0.5 and report["shadow"]["relRMS"] > 0.5
+        assert report["energy"] == pytest.approx(1.0, abs=1e-13)
+        # Measured: diffuse 0.98, shadow 0.60, glossy 0.95 to 1.39.
+        assert report["diffuse"]["relRMS"] > 0.9 and report["shadow"]["relRMS"] > 0.55
+        assert min(error["relRMS"] for error in report["glossy"].values()) > 0.9
 
     def test_constant_dome_diffuse_is_pi_L(self):
         normals = sphere_normals(300)
         irradiance, _ = environment_irradiance(np.full((128, 256, 3), 2.0, np.float32), normals, block=2)
-        np.testing.assert_allclose(irradiance, 2.0 * math.pi, rtol=1e-3)
+        # Measured: 1.8e-4 at most (blocks of 2×2 texels crossing a normal's horizon).
+        np.testing.assert_allclose(irradiance, 2.0 * math.pi, rtol=2e-4)
 
     def test_constant_dome_shadow_of_a_resting_sphere(self):
         radiance = 1.5
@@ -90,7 +95,8 @@ class TestEvaluatorClosedForms:
         got = environment_shadow(np.full((256, 512, 3), radiance, np.float32), points, up, centre, **UNIT)
         distance = np.linalg.norm(points - centre, axis=1)
         expected = math.pi * radiance * (1.0 - 1.0 / distance**3)
-        np.testing.assert_allclose(got[:, 1], expected, rtol=1e-2)
+        # Measured: 1.9e-3 at most (the sphere's rim crossing blocks of 2×2 texels).
+        np.testing.assert_allclose(got[:, 1], expected, rtol=2.2e-3)
 
     @pytest.mark.parametrize("alpha", [0.2, 0.5, 0.8])
     def test_constant_dome_glossy_seen_along_the_normal(self, alpha):
@@ -104,7 +110,8 @@ class TestEvaluatorClosedForms:
         albedo = 2.0 * math.pi * (math.pi / 8.0) * (weights @ integrand)
         normals = sphere_normals(12)
         got = environment_glossy(np.full((256, 512, 3), 3.0, np.float32), normals, normals, alpha, **UNIT)
-        np.testing.assert_allclose(got, 3.0 * albedo, rtol=2e-3)
+        # Measured: 1.1e-5 at most (α = 0.2; blocks as points at their centroid).
+        np.testing.assert_allclose(got, 3.0 * albedo, rtol=2e-5)
         assert 0.3 < albedo < 1.0  # masking and the horizon lose light, nothing gains
 
     def test_cap_kernel_matches_sampling_across_the_horizon(self):
@@ -115,8 +122,11 @@ class TestEvaluatorClosedForms:
         directions = np.stack([sin_t * np.cos(phi), sin_t * np.sin(phi), cos_t], 1)
         for c in (-0.08, -0.03, 0.0, 0.04, 0.3):
             normal = np.array([math.sqrt(1 - c * c), 0.0, c])
-            sampled = np.maximum(directions @ normal, 0).mean() * 2.0 / (1.0 + math.cos(sigma))
-            assert cap_irradiance(np.array([c]), np.array([sigma]))[0] == pytest.approx(sampled, abs=2e-4)
+            samples = np.maximum(directions @ normal, 0) * 2.0 / (1.0 + math.cos(sigma))
+            # Within 4 standard errors of the Monte Carlo mean (measured: within 1.3).
+            standard_error = samples.std() / math.sqrt(len(samples))
+            assert cap_irradiance(np.array([c]), np.array([sigma]))[0] == pytest.approx(samples.mean(),
+                                                                                         abs=4 * standard_error)
 
     def test_render_cost_of_a_constant_dome(self):
         report = DomeReference(np.ones((64, 128, 3), np.float32), effects=("diffuse",), **UNIT).evaluate(
@@ -125,19 +135,27 @@ class TestEvaluatorClosedForms:
         # One sample's relative variance is 5/3 (see dome_samples_for_error).
         error = report["diffuse"]["relRMS"]
         samples = report["renderCost"]["domeSamplesForEqualDiffuseError"]
-        assert samples == pytest.approx(5.0 / 3.0 / error**2, rel=2e-3)
+        assert samples == pytest.approx(5.0 / 3.0 / error**2, rel=1e-6)  # measured 1.2e-7
 
     def test_effects_not_asked_for_are_not_computed(self, monkeypatch):
-        import usdlightcut.evaluate as evaluate
+        from usdlightcut.evaluation import glossy, shadow
 
         def refuse(*args, **kwargs):
             raise AssertionError("not asked for")
 
-        monkeypatch.setattr(evaluate, "environment_glossy", refuse)
-        monkeypatch.setattr(evaluate, "environment_shadow", refuse)
+        for module, name in ((glossy, "environment_glossy"), (glossy, "lights_glossy"),
+                             (shadow, "environment_shadow"), (shadow, "lights_shadow")):
+            monkeypatch.setattr(module, name, refuse)
         rgb, lights = point_sources()
         report = DomeReference(rgb, effects=("diffuse",), **UNIT).evaluate(lights)
         assert set(report) == {"energy", "diffuse", "renderCost", "aggregation"}
+
+    def test_the_table_of_effects_is_every_effect_in_order(self):
+        assert tuple(TRUTHS) == EFFECTS
+        rgb, lights = point_sources()
+        report = DomeReference(rgb, **UNIT).evaluate(lights)
+        assert list(report) == ["energy", "diffuse", "renderCost", "glossy", "shadow", "aggregation"]
+        assert list(report["aggregation"]) == list(EFFECTS)
 
 
 def sun_and_sky(height=128, width=256):
@@ -157,15 +175,16 @@ class TestIrradianceFit:
     def sky(cls):
         return sun_and_sky()
 
-    @pytest.mark.parametrize("n", [4, 16, 64])
-    def test_beats_the_median_cut_and_keeps_energy(self, sky, n):
+    # Measured: the fit is 10.8, 12.5 and 4.5 times closer than the median cut.
+    @pytest.mark.parametrize("n, gain", [(4, 9.5), (16, 11.0), (64, 4.0)])
+    def test_beats_the_median_cut_and_keeps_energy(self, sky, n, gain):
         normals = sphere_normals(800)
         truth, _ = environment_irradiance(sky, normals)
         fitted = cut_environment(sky, n)
         plain = cut_environment(sky, n, method="debevec2005")
         fit_error = irradiance_error(truth, lights_irradiance(fitted.lights, normals))["relRMS"]
         plain_error = irradiance_error(truth, lights_irradiance(plain.lights, normals))["relRMS"]
-        assert fit_error < plain_error / 3
+        assert fit_error < plain_error / gain
         total = np.sum([light.illuminance for light in fitted.lights], axis=0)
         expected = np.sum([light.illuminance for light in plain.lights], axis=0)
         np.testing.assert_allclose(total, expected, rtol=1e-12)
@@ -176,7 +195,8 @@ class TestIrradianceFit:
         rotation = np.array([[math.cos(angle), 0, math.sin(angle)], [0, 1, 0], [-math.sin(angle), 0, math.cos(angle)]])
         local = cut_environment(sky, 16).lights
         world = cut_environment(sky, 16, rotation=rotation).lights
-        for a, b in zip(local, world):
+        assert len(local) == len(world) == 16
+        for a, b in zip(local, world, strict=True):
             np.testing.assert_allclose(rotation @ a.direction, b.direction, atol=1e-12)
             np.testing.assert_allclose(a.illuminance, b.illuminance, rtol=1e-12)
 
@@ -187,11 +207,12 @@ class TestIrradianceFit:
         lights = cut_environment(rgb, 8).lights
         brightest = max(lights, key=lambda light: light.illuminance[1])
         error = math.degrees(math.acos(min(1.0, brightest.direction @ reference_direction(37, 20, height, width))))
-        assert error < 0.1 * 180.0 / height  # a tenth of a texel
+        assert error < 1e-3 * 180.0 / height  # a thousandth of a texel (measured: 3e-4)
 
     def test_same_input_same_lights(self, sky):
         a, b = cut_environment(sky, 32).lights, cut_environment(sky.copy(), 32).lights
-        for x, y in zip(a, b):
+        assert len(a) == len(b) == 32
+        for x, y in zip(a, b, strict=True):
             assert np.array_equal(x.direction, y.direction) and np.array_equal(x.illuminance, y.illuminance)
 
 
@@ -219,7 +240,8 @@ class TestCommandLine:
         assert process.returncode == 0, process.stderr
         report = json.loads(process.stdout)
         assert set(report["glossy"]) == {"0.2", "0.5", "0.8"}
-        assert abs(report["energy"] - 1.0) < 1e-6 and report["diffuse"]["relRMS"] < 0.002
+        # Measured: energy 1 − 1.1e-8 (float32 intensities in the layer), diffuse 0.062 %.
+        assert abs(report["energy"] - 1.0) < 1e-7 and report["diffuse"]["relRMS"] < 0.0007
         assert report["renderCost"]["lights"] == 64
         text = run("evaluate", stage, "--effects", "diffuse")
         assert text.returncode == 0 and "diffuse" in text.stdout and "glossy" not in text.stdout
@@ -235,16 +257,17 @@ class TestCommandLine:
         reports = {}
         for mode, effects in (("replace", "diffuse"), ("hybrid", "diffuse,glossy"), ("add", "diffuse")):
             out = stage.replace("stage.usda", f"{mode}.usda")
-            process = run(stage, "-n", 64, "--dome-mode", mode, "-o", out, "--report", effects, "--json")
+            process = run(stage, "-n", 64, "--dome-mode", mode, "-o", out, "--report-effects", effects, "--json")
             assert process.returncode == 0, process.stderr
             reports[mode] = json.loads(process.stdout)["evaluation"]
-        assert reports["replace"]["diffuse"]["relRMS"] < 0.002 and "glossy" not in reports["replace"]
+        assert reports["replace"]["diffuse"]["relRMS"] < 0.0007 and "glossy" not in reports["replace"]  # 0.062 %
         # Hybrid: the dome keeps its specular, the lights have none.
         assert all(error["relRMS"] < 1e-12 for error in reports["hybrid"]["glossy"].values())
         assert reports["hybrid"]["diffuse"]["relRMS"] == pytest.approx(reports["replace"]["diffuse"]["relRMS"], rel=1e-6)
-        # Add: the dome's light counted twice.
-        assert reports["add"]["diffuse"]["relRMS"] == pytest.approx(1.0, abs=0.01)
-        text = run(stage, "-o", stage.replace("stage.usda", "t.usda"), "--report", "shadow")
+        # Add: the dome's light counted twice. The error is then the lights themselves, whose RMS differs
+        # from the dome's by at most their own error (the triangle inequality); measured 1 + 6e-5.
+        assert reports["add"]["diffuse"]["relRMS"] == pytest.approx(1.0, abs=reports["replace"]["diffuse"]["relRMS"])
+        text = run(stage, "-o", stage.replace("stage.usda", "t.usda"), "--report-effects", "shadow")
         assert text.returncode == 0 and "shadow (sphere)" in text.stdout and "glossy GGX" not in text.stdout
         # A bare --report measures the effects the scene uses: a sphere on a ground, no materials.
         scene = json.loads(run(stage, "-n", 8, "-o", stage.replace("stage.usda", "s.usda"), "--report", "--json").stdout)
@@ -261,10 +284,12 @@ def test_our_evaluator_agrees_with_the_referee(name):
     process = subprocess.run([sys.executable, REFEREE, stage, rig, "--json"], capture_output=True, text=True)
     referee = json.loads(process.stdout.splitlines()[0])
     ours = evaluate_rig(stage, rig, effects=("diffuse",))
-    assert ours["diffuse"]["relRMS"] == pytest.approx(referee["relRMS"], rel=0.10)
-    assert ours["energy"] == pytest.approx(referee["energy"], abs=1e-6)
-    # The acceptance bar of the default method at N = 64.
-    assert referee["relRMS"] <= 0.0035 and ours["diffuse"]["relRMS"] <= 0.0035
+    # Measured: within 0.4 %, 1.7 % and 0.1 % of the referee's (other normals, other blocks); the same energy
+    # to 1e-13 (both read the layer's float32 intensities).
+    assert ours["diffuse"]["relRMS"] == pytest.approx(referee["relRMS"], rel=0.02)
+    assert ours["energy"] == pytest.approx(referee["energy"], abs=1e-10)
+    # The committed rigs (-n auto: 96, 256 and 96 lights) measure 0.091 %, 0.036 % and 0.110 %.
+    assert referee["relRMS"] <= 0.0012 and ours["diffuse"]["relRMS"] <= 0.0012
 
 
 class TestReadingRigsLikeARenderer:
@@ -290,11 +315,13 @@ class TestReadingRigsLikeARenderer:
         brightest = [spec for spec in _walk(layer.pseudoRoot) if spec.typeName == "DistantLight"][0]
         same_light_other_units(brightest)
         layer.Save()
-        assert evaluate_rig(stage, effects=("diffuse",))["diffuse"]["relRMS"] == pytest.approx(golden, rel=1e-3)
-        # A diffuse multiplier of 0 on the brightest light is seen (it carries a few % of the light).
+        # Measured: the same to 9e-8 (the new intensity rounded to float32).
+        assert evaluate_rig(stage, effects=("diffuse",))["diffuse"]["relRMS"] == pytest.approx(golden, rel=1e-6)
+        # A diffuse multiplier of 0 on the brightest light is seen (it carries a few % of the light):
+        # measured 326 times the rig's own error.
         Sdf.AttributeSpec(brightest, "inputs:diffuse", Sdf.ValueTypeNames.Float).default = 0.0
         layer.Save()
-        assert evaluate_rig(stage, effects=("diffuse",))["diffuse"]["relRMS"] > 10 * golden
+        assert evaluate_rig(stage, effects=("diffuse",))["diffuse"]["relRMS"] > 300 * golden
 
     def test_a_light_that_is_not_a_light_is_bad_input(self, sample_copy_of):
         from pxr import Sdf
@@ -323,7 +350,10 @@ def _walk(spec):
 @pytest.mark.skipif(not os.path.exists(REFEREE), reason="the shared referee (../shared/tools/check_rig.py) is not beside this checkout")
 @pytest.mark.parametrize("variant", ["rotated", "z-up", "exposure and temperature"])
 def test_dome_input_variants_pass_the_referee(tmp_path, variant):
-    """Issue #3's bar: energy within 1e-6 and relRMS ≤ 1.5 % at N = 64 (we do far better)."""
+    """
+    Issue #3's bar is energy within 1e-6 and relRMS ≤ 1.5 % at N = 64; held to what we measure: energy
+    within 1.5e-8 (float32 intensities), relRMS 0.158 %, 0.158 % and 0.108 % (N = 64, 64, 96).
+    """
     import shutil
 
     from pxr import Sdf, Usd, UsdGeom, UsdLux
@@ -351,4 +381,4 @@ def test_dome_input_variants_pass_the_referee(tmp_path, variant):
     process = subprocess.run([sys.executable, REFEREE, str(tmp_path / "stage.usda"), rig, "--json"],
                              capture_output=True, text=True)
     referee = json.loads(process.stdout.splitlines()[0])
-    assert abs(referee["energy"] - 1.0) < 1e-6 and referee["relRMS"] <= 0.015
+    assert abs(referee["energy"] - 1.0) < 1e-7 and referee["relRMS"] <= 0.0017

@@ -72,22 +72,21 @@ def case_texture_is_a_directory(folder):
     return [make_dome_stage(folder, "./sky.exr")], "directory"
 
 
-def case_unsupported_layout(folder):
+def _stage_with_layout(folder, texture_format: str) -> str:
     write_rgb_exr(os.path.join(folder, "sky.exr"), good_map())
     path = make_dome_stage(folder, "./sky.exr")
     stage = Usd.Stage.Open(path)
-    UsdLux.DomeLight(stage.GetPrimAtPath("/World/Sky")).CreateTextureFormatAttr("cubeMapHorizontalStrip")
+    UsdLux.DomeLight(stage.GetPrimAtPath("/World/Sky")).CreateTextureFormatAttr(texture_format)
     stage.Save()
-    return [path], "cubeMapHorizontalStrip"
+    return path
+
+
+def case_unsupported_layout(folder):
+    return [_stage_with_layout(folder, "cubeMapHorizontalStrip")], "cubeMapHorizontalStrip"
 
 
 def case_layout_that_does_not_fit(folder):
-    write_rgb_exr(os.path.join(folder, "sky.exr"), good_map())
-    path = make_dome_stage(folder, "./sky.exr")
-    stage = Usd.Stage.Open(path)
-    UsdLux.DomeLight(stage.GetPrimAtPath("/World/Sky")).CreateTextureFormatAttr("cubeMapVerticalCross")
-    stage.Save()
-    return [path], "3 faces wide and 4 high"
+    return [_stage_with_layout(folder, "cubeMapVerticalCross")], "3 faces wide and 4 high"
 
 
 def case_zero_size_image(folder):

@@ -11,11 +11,11 @@ import numpy as np
 import pytest
 from pxr import Sdf, Usd, UsdGeom, UsdLux, UsdShade
 
-import usdlightcut.evaluate as evaluate
+import usdlightcut.evaluation as evaluate
 from usdlightcut import BadInputError, convert
 from usdlightcut.budget import AUTO_LADDER, DEFAULT_TOLERANCE, plan_effects
 from usdlightcut.pipeline import check_rig, evaluate_rig, publish, read_provenance
-from usdlightcut.sampling import SummedAreaTable, median_cut_Debevec2005, refinable_sampler
+from usdlightcut.core.sampling import SummedAreaTable, median_cut_Debevec2005, refinable_sampler
 
 from conftest import SAMPLE_NAMES, SAMPLES, write_rgb_exr
 
@@ -77,8 +77,9 @@ class TestOnlyTheEffectsPresentAreSimulated:
             raise AssertionError("an effect the scene does not use was simulated")
 
         with monkeypatch.context() as patch:
-            for name in ("environment_glossy", "lights_glossy", "environment_shadow", "lights_shadow"):
-                patch.setattr(evaluate, name, never)
+            for module, name in ((evaluate.glossy, "environment_glossy"), (evaluate.glossy, "lights_glossy"),
+                                 (evaluate.shadow, "environment_shadow"), (evaluate.shadow, "lights_shadow")):
+                patch.setattr(module, name, never)
             conversion = convert(matte)
         assert conversion.plan.effects == ("diffuse",) and conversion.plan.dome_mode == "replace"
         assert list(conversion.budget["errors"]) == ["diffuse"]
@@ -94,13 +95,13 @@ class TestOnlyTheEffectsPresentAreSimulated:
 
     def test_the_glossy_effect_is_evaluated_at_the_materials_roughness(self, tmp_path, monkeypatch):
         seen = []
-        original = evaluate.environment_glossy
+        original = evaluate.glossy.environment_glossy
 
         def spy(rgb, normals, views, alpha, **kwargs):
             seen.append(alpha)
             return original(rgb, normals, views, alpha, **kwargs)
 
-        monkeypatch.setattr(evaluate, "environment_glossy", spy)
+        monkeypatch.setattr(evaluate.glossy, "environment_glossy", spy)
         convert(scene_stage(tmp_path, material=ROUGH_GLOSS), n="auto", tolerance=0.2)
         assert set(seen) == {0.5625}  # α = r² for r = 0.75
 
@@ -201,7 +202,7 @@ class TestAutomaticN:
         (("-n", "16", "--tolerance", "2%"), "cannot go with -n 16"),
         (("--tolerance", "0"), "above 0 and below 100%"),
         (("--tolerance", "lots"), "a fraction like 0.02"),
-        (("-n", "many"), "is not a whole number"),
+        (("-n", "many"), "takes a whole number >= 1 or auto"),
     ])
     def test_bad_budget_options_are_one_line(self, tmp_path, arguments, message):
         process = run(scene_stage(tmp_path, material=CLAY), *arguments)

@@ -10,7 +10,10 @@ import sys
 import numpy as np
 import pytest
 
-from usdlightcut.cli import main
+from usdlightcut.budget import DEFAULT_MAX_N, MAX_AUTO_N
+from usdlightcut.cli import build_parser, main
+from usdlightcut.cli.convert import conversion_options
+from usdlightcut.options import ConvertOptions
 
 from conftest import make_dome_stage, write_rgb_exr
 
@@ -86,6 +89,90 @@ class TestSuccess:
 
     def test_main_returns_int(self, sky_stage):
         assert main([sky_stage, "-q"]) == 0
+
+
+class TestFlagsBeforeTheStage:
+    """Issue 20 item 6: a flag before STAGE must not take STAGE as its value."""
+
+    def test_sublayer_then_stage(self, sky_stage, tmp_path):
+        process = run("--sublayer", sky_stage, "-n", 4)
+        assert process.returncode == 0, process.stderr
+        assert (tmp_path / "stage.lit.usda").exists() and "wrapper stage" in process.stdout
+
+    def test_report_then_stage(self, sky_stage):
+        process = run("--report", sky_stage, "-n", 4)
+        assert process.returncode == 0, process.stderr
+        assert "diffuse" in process.stdout and "relRMS" in process.stdout
+
+    def test_wrapper_names_the_wrapper(self, sky_stage, tmp_path):
+        process = run("--wrapper", tmp_path / "lit.usda", sky_stage, "-n", 4, "--json")
+        assert process.returncode == 0, process.stderr
+        assert json.loads(process.stdout)["wrapper"] == str(tmp_path / "lit.usda")
+        assert not (tmp_path / "stage.lit.usda").exists()
+
+    def test_report_effects_measure_only_those(self, sky_stage):
+        process = run("--report-effects", "shadow", sky_stage, "-n", 4, "--json")
+        assert process.returncode == 0, process.stderr
+        evaluation = json.loads(process.stdout)["evaluation"]
+        assert "shadow" in evaluation and "diffuse" not in evaluation and "glossy" not in evaluation
+
+    def test_every_conversion_option_has_its_argument(self):
+        arguments, _ = build_parser().parse_known_args(["convert", "stage.usda", "--wrapper", "lit.usda"])
+        options = conversion_options(arguments)
+        assert options == ConvertOptions(sublayer="lit.usda", preview_width=options.preview_width)
+
+    def test_convert_is_the_default_command(self, sky_stage, tmp_path):
+        process = run("convert", sky_stage, "-n", 3, "-o", tmp_path / "rig.usda", "-q")
+        assert process.returncode == 0 and process.stdout == "", process.stderr
+        assert (tmp_path / "rig.usda").read_text().count("def DistantLight") == 3
+
+
+COMMANDS = ("convert", "check", "diff", "evaluate", "render-check")
+
+
+def help_of(capsys, *argv):
+    with pytest.raises(SystemExit) as exit_:
+        main([*argv, "--help"])
+    assert exit_.value.code == 0
+    return capsys.readouterr().out
+
+
+class TestHelp:
+    """Issue 20 item 7: every command has its own help, and the help says what the options do."""
+
+    def test_the_help_lists_every_command_on_one_line(self, capsys):
+        text = help_of(capsys)
+        for name in COMMANDS:
+            assert re.search(rf"^    {name} +\S", text, re.MULTILINE), name
+
+    @pytest.mark.parametrize("name", COMMANDS)
+    def test_each_command_has_its_own_help(self, capsys, name):
+        text = help_of(capsys, name)
+        assert text.startswith("usage: usdlightcut" + ("" if name == "convert" else f" {name}"))
+        assert "--json" in text
+
+    def test_the_conversion_help_from_a_stage(self, capsys):
+        assert "--report-effects" in help_of(capsys, "stage.usda")
+
+    def test_keep_dome_means_dome_mode_add(self, capsys):
+        text = " ".join(help_of(capsys, "convert").split())
+        assert "--keep-dome the same as --dome-mode add" in text
+
+    def test_max_n_defaults_from_the_budget(self, capsys):
+        text = " ".join(help_of(capsys, "convert").split())
+        assert f"(default {DEFAULT_MAX_N}, at most {MAX_AUTO_N})" in text
+
+    def test_diff_lists_its_exit_codes(self, capsys):
+        text = " ".join(help_of(capsys, "diff").split())
+        assert "Exit 0 within tolerance, 1 beyond, 2 bad input, 4 internal error" in text
+
+    def test_bad_n_says_auto(self):
+        assert_one_line_error(run("stage.usda", "-n", "abc"), "-n", "auto", "'abc'")
+
+    def test_an_unknown_option_names_its_command(self, tmp_path):
+        process = run("check", tmp_path / "stage.usda", "--bogus")
+        assert process.returncode == 2 and process.stderr.startswith("usdlightcut check: error: ")
+        assert "--bogus" in process.stderr and process.stderr.count("\n") == 1
 
 
 class TestBadInput:
@@ -165,9 +252,9 @@ class TestBadInput:
 
     def test_output_and_wrapper_checked_before_writing(self, sky_stage, tmp_path):
         rig = tmp_path / "r.usda"
-        assert_one_line_error(run(sky_stage, "-o", rig, "--sublayer", tmp_path / "w.txt"), "extension")
-        assert_one_line_error(run(sky_stage, "-o", rig, "--sublayer", tmp_path / "no" / "w.usda"), "does not exist")
-        assert_one_line_error(run(sky_stage, "-o", rig, "--sublayer", rig), "same file")
+        assert_one_line_error(run(sky_stage, "-o", rig, "--wrapper", tmp_path / "w.txt"), "extension")
+        assert_one_line_error(run(sky_stage, "-o", rig, "--wrapper", tmp_path / "no" / "w.usda"), "does not exist")
+        assert_one_line_error(run(sky_stage, "-o", rig, "--wrapper", rig), "same file")
         assert not rig.exists()
 
     def test_composition_warnings_are_ours_and_quiet_with_q(self, tmp_path):

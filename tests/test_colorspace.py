@@ -5,7 +5,7 @@ import pytest
 from pxr import Sdf, Usd, UsdLux
 
 from usdlightcut import BadInputError, convert
-from usdlightcut.colorspace import luminance_weights, luminance_weights_from_chromaticities, resolve_color_space
+from usdlightcut.core.colour import luminance_weights, luminance_weights_from_chromaticities, resolve_color_space
 
 from conftest import make_dome_stage, reference_integral, write_rgb_exr
 

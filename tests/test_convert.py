@@ -8,7 +8,8 @@ import pytest
 from pxr import Gf, Sdf, Usd, UsdGeom, UsdLux, UsdUtils
 
 from usdlightcut import BadInputError, convert
-from usdlightcut.stage import open_stage, read_dome
+from usdlightcut.usd.dome import read_dome
+from usdlightcut.usd.stage import open_stage
 
 from conftest import (
     make_dome_stage,
@@ -295,13 +296,21 @@ class TestLayer:
         assert open(src, "rb").read() == before
 
     def test_usdz_package(self, tmp_path):
-        write_rgb_exr(tmp_path / "sky.exr", np.random.default_rng(2).random((8, 16, 3)).astype(np.float32))
-        src = make_dome_stage(tmp_path, "./sky.exr", name="asset.usda")
+        rgb = np.random.default_rng(2).random((8, 16, 3)).astype(np.float32)
+        write_rgb_exr(tmp_path / "sky.exr", rgb)
+        src = make_dome_stage(tmp_path, "./sky.exr", name="asset.usda", rotate=(0, 30, 0))
+        loose = convert(src, n=4, output=str(tmp_path / "loose.usda"))
         package = str(tmp_path / "asset.usdz")
         assert UsdUtils.CreateNewUsdzPackage(Sdf.AssetPath(src), package)
         os.remove(tmp_path / "sky.exr")  # only the packaged copy remains
         result = convert(package, n=4, output=str(tmp_path / "rig.usda"))
-        assert len(result.lights) == 4
+        # Read through the resolver inside the package, the texture lights exactly as the loose file does.
+        assert len(result.lights) == len(loose.lights) == 4
+        np.testing.assert_allclose(sum(light.illuminance for light in result.lights), reference_integral(rgb),
+                                   rtol=1e-9)
+        for packaged, plain in zip(result.lights, loose.lights):
+            np.testing.assert_allclose(packaged.direction, plain.direction, atol=1e-12)
+            np.testing.assert_allclose(packaged.illuminance, plain.illuminance, rtol=1e-12)
 
     def test_refuses_to_overwrite_foreign_files(self, tmp_path):
         write_rgb_exr(tmp_path / "sky.exr", np.ones((8, 16, 3), np.float32))

@@ -7,9 +7,9 @@ import pytest
 from pxr import Usd, UsdLux
 
 from usdlightcut import BadInputError, convert
-from usdlightcut.evaluate import irradiance_error, lights_irradiance, sphere_normals
-from usdlightcut.projection import layouts, uv_to_direction
-from usdlightcut.projection.resample import detect_layout, source_energy, to_latlong
+from usdlightcut.evaluation import irradiance_error, lights_irradiance, sphere_normals
+from usdlightcut.core.projection import layouts, uv_to_direction
+from usdlightcut.core.projection.resample import detect_layout, source_energy, to_latlong
 
 from conftest import make_dome_stage, write_rgb_exr
 
@@ -84,7 +84,7 @@ class TestMappings:
         d = np.random.default_rng(1).normal(size=(3000, 3))
         face, s, t = layouts.cross_coordinates(d)
         names = list(layouts.CROSS_FACES)
-        back = np.array([layouts.cross_face_direction(names[f], a, b) for f, a, b in zip(face, s, t)])
+        back = np.array([layouts.cross_face_direction(names[f], a, b) for f, a, b in zip(face, s, t, strict=True)])
         back /= np.linalg.norm(back, axis=1, keepdims=True)
         np.testing.assert_allclose(back, d / np.linalg.norm(d, axis=1, keepdims=True), atol=1e-12)
         assert np.all(np.abs(s) <= 1) and np.all(np.abs(t) <= 1)
@@ -136,18 +136,19 @@ class TestMappings:
     @pytest.mark.parametrize("layout, shape", [("angular", (48, 48)), ("mirroredBall", (48, 48)),
                                                ("cubeMapVerticalCross", (64, 48))])
     def test_the_jacobians_cover_the_sphere(self, layout, shape):
-        # The disc's rim cuts texels: its quadrature error is O(1/(size·supersample)).
-        assert source_energy(np.ones(shape + (3,)), layout)[0] == pytest.approx(4 * math.pi, rel=1e-3)
+        # The disc's rim cuts texels: its quadrature error is O(1/(size·supersample)); measured 1.6e-6,
+        # 5.2e-4 (the ball's rim is where its Jacobian is steepest) and 6.0e-5.
+        assert source_energy(np.ones(shape + (3,)), layout)[0] == pytest.approx(4 * math.pi, rel=6e-4)
 
     @pytest.mark.parametrize("layout, shape", [("angular", (40, 40)), ("cubeMapVerticalCross", (80, 60))])
     def test_resampling_preserves_energy_exactly(self, layout, shape):
         rgb = np.random.default_rng(2).gamma(0.5, size=shape + (3,)).astype(np.float32)
         latlong = to_latlong(rgb, layout)
-        from usdlightcut.projection import row_solid_angles
+        from usdlightcut.core.projection import row_solid_angles
 
         h, w = latlong.shape[:2]
         energy = (latlong.astype(float) * row_solid_angles(h, w)[:, None, None]).sum(axis=(0, 1))
-        np.testing.assert_allclose(energy, source_energy(rgb, layout), rtol=1e-6)
+        np.testing.assert_allclose(energy, source_energy(rgb, layout), rtol=1e-8)  # float32 texels: measured 1.3e-9
 
 
 @pytest.fixture(scope="module")
@@ -159,18 +160,25 @@ def rigs(tmp_path_factory):
 
 class TestSameEnvironmentSameRig:
 
+    # Measured: −0.040 %, −0.018 %, −0.276 % and +0.016 % (the 4° disc's rim in each map's texels).
+    ENERGY = {"latlong": 5e-4, "angular": 2.5e-4, "mirroredBall": 3e-3, "cubeMapVerticalCross": 2e-4}
+
     def test_total_energy_agrees(self, rigs):
         exact = 4 * math.pi * 1.0 + 59.0 * 2 * math.pi * (1 - math.cos(math.radians(4.0)))
+        assert set(rigs) == set(self.ENERGY)
         for layout, lights in rigs.items():
             total = sum(light.illuminance[0] for light in lights)
-            assert total == pytest.approx(exact, rel=0.005), layout
+            assert total == pytest.approx(exact, rel=self.ENERGY[layout]), layout
+
+    # Measured relRMS against the latlong rig: 0.043 %, 0.42 % and 0.088 %.
+    IRRADIANCE = {"angular": 5e-4, "mirroredBall": 4.7e-3, "cubeMapVerticalCross": 1e-3}
 
     def test_irradiance_agrees_with_the_latlong_rig(self, rigs):
         normals = sphere_normals(500)
         reference = lights_irradiance(rigs["latlong"], normals)
         for layout in FORMATS[1:]:
             error = irradiance_error(reference, lights_irradiance(rigs[layout], normals))
-            assert error["relRMS"] < 0.01, (layout, error)
+            assert error["relRMS"] < self.IRRADIANCE[layout], (layout, error)
 
     @pytest.mark.parametrize("layout, size", [("latlong", 64), ("angular", 64), ("mirroredBall", 64),
                                               ("cubeMapVerticalCross", 64)])
@@ -205,7 +213,9 @@ class TestSameEnvironmentSameRig:
         lights = convert(dome_for(tmp_path, layout, rgb), n=8).lights
         centroid = sum(light.illuminance[0] * light.direction for light in lights)
         angle = math.acos(min(1.0, float(centroid @ target / np.linalg.norm(centroid))))
-        assert angle <= texel, (layout, math.degrees(angle), math.degrees(texel))
+        # Measured, in texels: 0.0009, 0.0039, 0.024 and 0.067 (the cross's faces are the coarsest).
+        share = {"latlong": 0.001, "angular": 0.005, "mirroredBall": 0.03, "cubeMapVerticalCross": 0.08}[layout]
+        assert angle <= share * texel, (layout, math.degrees(angle), math.degrees(texel))
 
 
 class TestAutomatic:

@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from usdlightcut import cut_environment
-from usdlightcut.evaluate import environment_irradiance, irradiance_error, lights_irradiance, sphere_normals
-from usdlightcut.lights import MAX_SPREAD_ANGLE, cone_half_angle, lights_from_regions
-from usdlightcut.rig import Region
-from usdlightcut.sampling import BT709_LUMINANCE
+from usdlightcut.evaluation import environment_irradiance, irradiance_error, lights_irradiance, sphere_normals
+from usdlightcut.core.lights import MAX_SPREAD_ANGLE, cone_half_angle, lights_from_regions
+from usdlightcut.core.rig import Region
+from usdlightcut.core.colour import BT709_LUMINANCE
 
 from conftest import random_rotation, reference_direction, reference_integral, reference_solid_angles, sun_sky_map
 
@@ -25,14 +25,14 @@ class TestDirections:
         rgb[j, i] = (3.0, 2.0, 1.0)
         for n in (1, 4, 64):
             (light,) = cut_environment(rgb, n, method="debevec2005").lights
-            np.testing.assert_allclose(light.direction, reference_direction(i, j, 16, 32), atol=1e-6)
+            np.testing.assert_allclose(light.direction, reference_direction(i, j, 16, 32), atol=1e-15)  # 1.1e-16
 
     def test_dome_rotation_is_applied(self):
         rgb = np.zeros((16, 32, 3), np.float32)
         rgb[3, 9] = 10.0
         rotation = random_rotation(7)
         (light,) = cut_environment(rgb, 8, rotation=rotation, method="debevec2005").lights
-        np.testing.assert_allclose(light.direction, rotation @ reference_direction(9, 3, 16, 32), atol=1e-6)
+        np.testing.assert_allclose(light.direction, rotation @ reference_direction(9, 3, 16, 32), atol=1e-15)
 
     def test_two_equal_texels_give_their_normalised_mean(self):
         # Energy centroid, not the region's geometric centre.
@@ -40,7 +40,7 @@ class TestDirections:
         rgb[4, 2] = rgb[4, 3] = 1.0
         (light,) = cut_environment(rgb, 1, method="debevec2005").lights
         mean = reference_direction(2, 4, 8, 16) + reference_direction(3, 4, 8, 16)
-        np.testing.assert_allclose(light.direction, mean / np.linalg.norm(mean), atol=1e-9)
+        np.testing.assert_allclose(light.direction, mean / np.linalg.norm(mean), atol=1e-15)
 
 
 class TestEnergy:
@@ -97,7 +97,8 @@ class TestColourAndIntensity:
         rgb = sun_sky_map()[0]
         base = cut_environment(rgb, 16, method="debevec2005").lights
         scaled = cut_environment(rgb, 16, scale=np.full(3, 2.0**-1.5 * 4.0), method="debevec2005").lights
-        for a, b in zip(base, scaled):
+        assert len(base) == len(scaled) == 16
+        for a, b in zip(base, scaled, strict=True):
             np.testing.assert_allclose(b.illuminance, a.illuminance * 2.0**-1.5 * 4.0, rtol=1e-12)
             np.testing.assert_allclose(b.direction, a.direction, atol=1e-12)
 
@@ -122,7 +123,8 @@ class TestAngle:
         rgb[:rows] = 1.0
         (light,) = cut_environment(rgb, 1, method="debevec2005").lights
         np.testing.assert_allclose(light.direction, [0, 1, 0], atol=1e-12)
-        assert light.angle == pytest.approx(2 * rows * 180 / height, rel=2e-3)
+        # Measured: 1.25e-3 under (the cap's 14 rows of texels, each a cone of its own solid angle).
+        assert light.angle == pytest.approx(2 * rows * 180 / height, rel=1.4e-3)
 
     @pytest.mark.parametrize("method", ["irradiance-fit", "debevec2005"])
     def test_wide_regions_are_limited(self, method):
@@ -150,10 +152,16 @@ class TestIrradiance:
         assert facing[0, 1] == pytest.approx(4 * math.pi * radiance, rel=1e-9)
         assert facing[0, 1] / (math.pi * radiance) == pytest.approx(4.0, rel=1e-9)
 
-    @pytest.mark.parametrize("n, tolerance", [(64, 0.03), (256, 0.01), (1024, 0.004)])
-    def test_constant_dome_irradiance_is_pi_L(self, n, tolerance):
+    # Measured relRMS: the fit 0.185 %, 0.101 %, 0.101 %; the median cut 0.812 %, 0.156 %, 0.101 %. The floor
+    # is the spread rule's: a cone of the largest angle emits EMISSION_TOLERANCE = 0.1 % more than its E⊥
+    # (at 1024 lights, 32 texels each, there is no fit: MIN_TEXELS_PER_LIGHT).
+    @pytest.mark.parametrize("method, n, tolerance", [
+        ("irradiance-fit", 64, 0.002), ("irradiance-fit", 256, 0.0011), ("irradiance-fit", 1024, 0.0011),
+        ("debevec2005", 64, 0.009), ("debevec2005", 256, 0.0017), ("debevec2005", 1024, 0.0011),
+    ])
+    def test_constant_dome_irradiance_is_pi_L(self, method, n, tolerance):
         radiance = 3.0
-        lights = cut_environment(np.full((128, 256, 3), radiance, np.float32), n).lights
+        lights = cut_environment(np.full((128, 256, 3), radiance, np.float32), n, method=method).lights
         normals = sphere_normals(400)
         error = irradiance_error(np.full((400, 3), math.pi * radiance), lights_irradiance(lights, normals))
         assert error["relRMS"] < tolerance
@@ -174,7 +182,8 @@ class TestIrradiance:
         lights = cut_environment(rgb, 64, method=method).lights
         got = lights_irradiance(lights, normals) @ BT709_LUMINANCE
         error = np.sqrt(np.mean((got - expected) ** 2)) / np.sqrt(np.mean(expected**2))
-        assert error < (0.02 if method == "debevec2005" else 0.005)
+        # Measured (sun 500 / 5e4): the median cut 0.52 / 0.77 %, the fit 0.21 / 0.32 %.
+        assert error < (0.0085 if method == "debevec2005" else 0.0035)
         assert far_from_sun_horizon.mean() > 0.8
         if sun_radiance < 1e4:
             return
@@ -184,11 +193,14 @@ class TestIrradiance:
         near = [l for l in lights if l.direction @ sun > math.cos(math.radians(6.0))]
         carried = sum(l.illuminance[0] for l in near)
         # The fit may move a little sky light onto the sun's lights where that
-        # matches the irradiance better; the median cut's regions cannot. (The
-        # 0.2 % allowance is an engineering bound, not physics: measured +0.05 %.)
-        assert 0.98 * sun_energy < carried < sun_energy * (1.0 if method == "debevec2005" else 1.002)
+        # matches the irradiance better; the median cut's regions cannot, and
+        # leave some of the rim with sky (measured: 98.59 % and 100.046 %).
+        low, high = (0.985, 1.0) if method == "debevec2005" else (0.9995, 1.0006)
+        assert low * sun_energy < carried < high * sun_energy
         weighted = sum(l.illuminance[0] * l.direction for l in near)
-        assert math.degrees(math.acos(min(1, weighted @ sun / np.linalg.norm(weighted)))) < 0.1  # 1/7 texel
+        # Measured: 0.068° (the median cut) and 0.013° (the fit); a texel is 0.70°.
+        assert math.degrees(math.acos(min(1, weighted @ sun / np.linalg.norm(weighted)))) < (
+            0.075 if method == "debevec2005" else 0.015)
 
 
 class TestStatisticsPass:
@@ -222,13 +234,13 @@ class TestEvaluator:
         normals = sphere_normals(200)
         expected = math.pi * ground + math.pi * (sky - ground) * (1 + normals[:, 1]) / 2
         got, bound = environment_irradiance(rgb, normals, block=1)
-        np.testing.assert_allclose(got[:, 0], expected, rtol=2e-3)
+        np.testing.assert_allclose(got[:, 0], expected, rtol=3.5e-4)  # measured 3.0e-4 (texels across the horizon)
         got4, bound4 = environment_irradiance(rgb, normals, block=4)
         assert bound == 0.0 and bound4 > 0
         assert np.max(np.abs(got4[:, 0] - expected)) <= bound4 * 4 * math.pi * (sky + ground) / 2
 
     def test_cone_light_keeps_illuminance_on_axis_and_cosine_off_axis(self):
-        from usdlightcut.rig import DistantLight
+        from usdlightcut.core.rig import DistantLight
 
         light = DistantLight(np.array([0.0, 0.0, 1.0]), np.array([2.0, 2.0, 2.0]), 10.0, Region(0, 1, 0, 1), 1.0)
         alpha = np.radians([0.0, 30.0, 60.0, 80.0])

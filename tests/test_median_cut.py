@@ -1,37 +1,24 @@
 """Median cut: tiling, energy balance, SAT path against a brute-force reference."""
 
-import math
-
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from usdlightcut.rig import Region
-from usdlightcut.sampling import SummedAreaTable, median_cut_Debevec2005, sample_regions
-from usdlightcut.sampling.median_cut_Debevec2005 import COLUMNS, ROWS, best_split, split_axis
+from usdlightcut.core.rig import Region
+from usdlightcut.core.sampling import SummedAreaTable, median_cut_Debevec2005, sample_regions
+from usdlightcut.core.sampling.median_cut_Debevec2005 import COLUMNS, ROWS, best_split, split_axis
 
 
 # --- A brute-force reference, written from the rules in the module docstring ---
 
 def brute_force_median_cut(energy: np.ndarray, n: int) -> list[Region]:
-    """Direct sums, a linear scan of every boundary, a linear scan for the next region."""
+    """Direct sums, a linear scan of every boundary, a linear scan for the next region (the axis: split_axis)."""
     height, width = energy.shape
     tolerance = 1e-13 * float(energy.sum())  # SummedAreaTable.resolution
 
     def total(r):
         return float(energy[r.row0:r.row1, r.col0:r.col1].sum())
-
-    def axis_of(r):
-        if r.height <= 1 and r.width <= 1:
-            return None
-        if r.height <= 1:
-            return COLUMNS
-        if r.width <= 1:
-            return ROWS
-        theta = math.pi * 0.5 * (r.row0 + r.row1) / height
-        wide = r.width * (2 * math.pi / width) * math.sin(theta)
-        return COLUMNS if wide > r.height * math.pi / height else ROWS
 
     def split(r, axis):
         lo, hi = (r.col0, r.col1) if axis == COLUMNS else (r.row0, r.row1)
@@ -52,7 +39,9 @@ def brute_force_median_cut(energy: np.ndarray, n: int) -> list[Region]:
     while open_regions and len(open_regions) + len(done) < n:
         region = max(open_regions, key=lambda r: (total(r), tuple(-x for x in r)))
         open_regions.remove(region)
-        axis = axis_of(region)
+        # The axis rule is the module's own (tested on its own in TestSplitAxis and its doctests):
+        # what this reference checks is the sums, the boundary and the queue.
+        axis = split_axis(region, height, width)
         if axis is None:
             done.append(region)
         else:
@@ -173,7 +162,7 @@ class TestNoisyPlateaus:
 
     @pytest.mark.parametrize("seed", range(5))
     def test_black_band_inside_a_region_of_a_float_map(self, seed):
-        from usdlightcut.sampling.median_cut_Debevec2005 import _split
+        from usdlightcut.core.sampling.median_cut_Debevec2005 import _split
 
         rng = np.random.default_rng(300 + seed)
         energy = rng.gamma(0.7, size=(16, 32)) * 1e3

@@ -9,11 +9,12 @@ import sys
 
 import numpy as np
 import pytest
-from pxr import Sdf, Usd, UsdGeom
+from filelock import FileLock
+from pxr import Sdf, Usd, UsdGeom, UsdLux
 
 from usdlightcut import BadInputError, check_rig, convert, publish
-from usdlightcut.diff import diff_rigs, read_rig
-from usdlightcut.schema import LIGHT_API, RIG_API, is_registered, schema_directory
+from usdlightcut.pipeline.diff import diff_rigs, read_rig
+from usdlightcut.usd.schema import LIGHT_API, RIG_API, is_registered, schema_directory
 
 from conftest import SAMPLES, make_dome_stage, write_rgb_exr
 
@@ -90,7 +91,10 @@ class TestSchema:
             "print(prim.GetAttribute('lightcut:n').Get(), list(prim.GetAppliedSchemas()))\n"
         )
         process = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
-        assert process.stdout.split()[0] == "64"
+        assert process.returncode == 0, process.stderr
+        value, applied = process.stdout.split(maxsplit=1)
+        assert value == "64"
+        assert applied.strip() == "[]"  # the premise: that process knows no LightcutRigAPI
 
     def test_schema_ships_in_the_wheel_folder(self):
         assert os.path.isfile(os.path.join(schema_directory(), "generatedSchema.usda"))
@@ -118,9 +122,9 @@ class TestCheck:
         stage.GetPrimAtPath("/World/Env/Sky").GetAttribute("inputs:intensity").Set(2.0)
         stage.Save()
         assert any("dome inputs changed" in r for r in check_rig(courtyard).reasons)
-        monkeypatch.setattr("usdlightcut.pipeline.__version__", "0.2.0")
+        monkeypatch.setattr("usdlightcut.pipeline.provenance.__version__", "0.2.0")
         assert any("now 0.2.0" in r for r in check_rig(courtyard).reasons)
-        monkeypatch.setattr("usdlightcut.pipeline.__version__", "0.1.7")  # a patch release: same output
+        monkeypatch.setattr("usdlightcut.pipeline.provenance.__version__", "0.1.7")  # a patch release: same output
         assert not any("now 0.1.7" in r for r in check_rig(courtyard).reasons)
 
     def test_missing_rig_is_stale_and_bad_input_is_2(self, courtyard, tmp_path):
@@ -133,8 +137,6 @@ class TestCheck:
 
     def test_several_domes_use_the_rigs_own(self, courtyard):
         stage = Usd.Stage.Open(courtyard)
-        from pxr import UsdLux
-
         UsdLux.DomeLight.Define(stage, "/World/Fill")
         stage.Save()
         assert check_rig(courtyard).dome_path == "/World/Env/Sky"
@@ -190,17 +192,21 @@ class TestPublish:
         first = publish(courtyard)
         assert first.action == "created" and first.wrote
         before = state(rig), os.stat(rig).st_ino, sorted(os.listdir(os.path.dirname(rig)))
-        # A second publish must not even try to convert.
-        monkeypatch.setattr(sys.modules["usdlightcut.convert"], "convert", lambda *a, **k: pytest.fail("converted"))
+        # A second publish must not even try to convert: count the calls of
+        # the very name publish converts with.
+        publishing = sys.modules["usdlightcut.pipeline.publishing"]
+        conversions = []
+        real_convert = publishing.convert
+        monkeypatch.setattr(publishing, "convert", lambda *a, **k: conversions.append(a) or real_convert(*a, **k))
         second = publish(courtyard)
-        monkeypatch.undo()
-        assert second.action == "unchanged" and not second.wrote
+        assert second.action == "unchanged" and not second.wrote and conversions == []
         assert (state(rig), os.stat(rig).st_ino, sorted(os.listdir(os.path.dirname(rig)))) == before
         texture = os.path.join(os.path.dirname(courtyard), "courtyard.exr")
         write_rgb_exr(texture, np.random.default_rng(0).gamma(0.5, size=(64, 128, 3)).astype(np.float32))
         assert run("check", courtyard).returncode == 3
         third = publish(courtyard)
         assert third.action == "regenerated" and "texture content changed" in third.reasons[0]
+        assert len(conversions) == 1  # the spy sees the conversions publish makes
         assert check_rig(courtyard).up_to_date
 
     def test_keeps_the_rigs_parameters(self, courtyard):
@@ -248,6 +254,16 @@ class TestPublish:
         assert actions == ["created", "unchanged"]
         assert check_rig(courtyard).up_to_date
 
+    def test_a_publisher_waits_for_the_lock_then_gives_up_in_one_line(self, courtyard):
+        rig = courtyard.replace("stage.usda", "stage.lightcut.usda")
+        os.remove(rig)
+        folder, name = os.path.split(rig)
+        with FileLock(os.path.join(folder, f".{name}.lock")):  # another publisher, converting
+            with pytest.raises(BadInputError, match=r"another publisher has been writing .* for over 0\.2 s"):
+                publish(courtyard, lock_timeout=0.2)
+        assert not os.path.exists(rig)
+        assert publish(courtyard, lock_timeout=0.2).action == "created"  # released: the next one converts
+
 
 class TestPyblish:
     @pytest.fixture
@@ -256,7 +272,7 @@ class TestPyblish:
         import pyblish.api
         import pyblish.util
 
-        from usdlightcut import pyblish_plugins
+        from usdlightcut.pipeline import pyblish_plugins
 
         class Collect(pyblish.api.ContextPlugin):
             order = pyblish.api.CollectorOrder
@@ -325,10 +341,14 @@ class TestDiff:
 
     def test_lights_that_trade_names_are_the_same_lighting(self, courtyard, tmp_path):
         rig = courtyard.replace("stage.usda", "stage.lightcut.usda")
-        text = open(rig).read().replace('"light_000"', '"TMP"').replace('"light_001"', '"light_000"').replace('"TMP"', '"light_001"')
+        original = open(rig).read()
+        text = original.replace('"light_000"', '"TMP"').replace('"light_001"', '"light_000"').replace('"TMP"', '"light_001"')
+        assert text != original
         swapped = tmp_path / "swapped.usda"
         swapped.write_text(text)
         assert run("diff", rig, swapped).returncode == 0
+        pairs = {(p["old"], p["new"]) for p in diff_rigs(read_rig(rig), read_rig(str(swapped))).pairs}
+        assert {("light_000", "light_001"), ("light_001", "light_000")} <= pairs  # matched by direction
 
     def test_angle_changes_count(self, courtyard, tmp_path):
         # The median cut's directions do not depend on the angle (the fit's do).
@@ -338,6 +358,7 @@ class TestDiff:
         assert not result.within_tolerance
         # The golden rig's angles are at most 7.245° (the spread limit); all are 20° now.
         changes = [p["angleChange"] for p in result.pairs]
+        assert len(changes) == 64 and not result.only_old and not result.only_new
         assert min(changes) >= 20.0 - 7.2451 - 1e-4 and max(changes) <= 20.0
         assert all(p["directionChange"] < 1e-6 for p in result.pairs)
 
@@ -364,6 +385,41 @@ class TestDiff:
         brighter.write_text(text)
         assert run("diff", rig, brighter).returncode == 1
         assert run("diff", rig, brighter, "--rtol", "1e-3").returncode == 0
+
+    @staticmethod
+    def edited(rig, tmp_path, old, new, name="edited.usda"):
+        """The rig with its first ``old`` replaced by ``new``: one light's inputs changed."""
+        text = open(rig).read()
+        assert old in text
+        path = tmp_path / name
+        path.write_text(text.replace(old, new, 1))
+        return str(path)
+
+    def test_a_light_that_is_not_normalized_reads_as_radiance(self, courtyard, tmp_path):
+        # normalize off: intensity is the disc's radiance, E⊥ = intensity · π sin²(angle / 2).
+        rig = courtyard.replace("stage.usda", "stage.lightcut.usda")
+        radiance = self.edited(rig, tmp_path, "bool inputs:normalize = 1", "bool inputs:normalize = 0")
+        result = diff_rigs(read_rig(rig), read_rig(radiance))
+        assert not result.within_tolerance and len(result.pairs) == 64
+        (changed,) = [p for p in result.pairs if p["illuminanceChange"] > 1e-6]
+        angle = next(l.angle for l in read_rig(rig) if l.name == changed["old"])
+        assert changed["illuminanceChange"] == pytest.approx(1 - np.pi * np.sin(np.radians(angle) / 2) ** 2, rel=1e-6)
+        assert run("diff", rig, radiance).returncode == 1
+
+    def test_colour_temperature_and_visibility_count(self, courtyard, tmp_path):
+        rig = courtyard.replace("stage.usda", "stage.lightcut.usda")
+        warm = self.edited(rig, tmp_path, "bool inputs:normalize = 1",
+                           "bool inputs:enableColorTemperature = 1\n float inputs:colorTemperature = 3000\n"
+                           " bool inputs:normalize = 1", "warm.usda")
+        result = diff_rigs(read_rig(rig), read_rig(warm))
+        assert not result.within_tolerance and len(result.pairs) == 64
+        assert max(p["colorChange"] for p in result.pairs) > 0.1  # 3000 K is orange
+        assert run("diff", rig, warm).returncode == 1
+        hidden = self.edited(rig, tmp_path, "bool inputs:normalize = 1",
+                             'bool inputs:normalize = 1\n token visibility = "invisible"', "hidden.usda")
+        result = diff_rigs(read_rig(rig), read_rig(hidden))
+        assert len(result.only_old) == 1 and not result.only_new and len(result.pairs) == 63
+        assert result.energy_change < 0
 
 
 class TestVariants:
@@ -419,7 +475,17 @@ class TestVariantsAndDomeModes:
         stage = Usd.Stage.Open(courtyard)
         stage.GetPrimAtPath("/World/Env/Sky").GetAttribute("inputs:diffuse").Set(1.0)
         stage.Save()
-        convert(courtyard, output=str(tmp_path / "lod.usda"), variants=[4, 8], dome_mode="add")
+        out = str(tmp_path / "lod.usda")
+        n = convert(courtyard, output=out, variants=[4, 8], dome_mode="add").n
+        specs = []
+        Sdf.Layer.FindOrOpen(out).Traverse(Sdf.Path.absoluteRootPath, specs.append)
+        assert not [path for path in specs if path.IsPrimPath() and path.name == "Sky"]  # no opinion on the dome
+        stage = composed(courtyard, out)
+        variant_set = stage.GetPrimAtPath("/World/Env").GetVariantSets().GetVariantSet("lightcutLOD")
+        for name, count in (("n4", 4), ("n8", 8), (f"n{n}", n), ("dome", 0)):
+            variant_set.SetVariantSelection(name)
+            assert len([p for p in stage.Traverse() if p.IsA(UsdLux.DistantLight)]) == count
+            assert stage.GetPrimAtPath("/World/Env/Sky").GetAttribute("inputs:diffuse").Get() == 1.0
 
     def test_deactivate_refused_when_the_stage_authors_active(self, courtyard, tmp_path):
         stage = Usd.Stage.Open(courtyard)

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from usdlightcut.projection import (
+from usdlightcut.core.projection import (
     direction_to_uv,
     row_solid_angles,
     texel_directions,

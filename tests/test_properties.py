@@ -11,7 +11,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from usdlightcut import cut_environment
-from usdlightcut.sampling import SummedAreaTable, median_cut_Debevec2005
+from usdlightcut.core.sampling import SummedAreaTable, median_cut_Debevec2005
 
 from conftest import random_rotation, reference_integral
 

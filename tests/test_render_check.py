@@ -14,8 +14,8 @@ from pxr import Sdf, Usd, UsdGeom, UsdLux
 
 from usdlightcut import convert
 from usdlightcut.pipeline import evaluate_rig
-from usdlightcut.profiles import PROFILES
-from usdlightcut.render_check import envmap_rows, mitsuba_available
+from usdlightcut.core.profiles import PROFILES
+from usdlightcut.render import CONE_SAMPLES, envmap_rows, mitsuba_available
 
 from conftest import SAMPLES, write_rgb_exr
 
@@ -66,22 +66,27 @@ def test_envmap_rows_put_each_texel_where_usd_has_it():
 class TestRenderCheck:
     @pytest.mark.parametrize("rotate_y", [None, 63.0])
     def test_a_point_source_dome_renders_as_its_one_light(self, tmp_path, rotate_y):
-        from usdlightcut.render_check import render_check
+        from usdlightcut.render import render_check
 
         stage = hot_texel_scene(tmp_path, rotate_y=rotate_y)
         # One region, a point light at the texel's direction with its energy: the same light.
         convert(stage, n=1, method="debevec2005", angle=0.0)
         report = render_check(stage, resolution=24, spp=128)
         assert report["lights"] == 1 and report["emitters"] == 1
-        # What is left is the texel's 1.4° extent, Mitsuba's bilinear lookup and the noise.
-        assert report["relRMSE"] < 0.05 and abs(report["meanRatio"] - 1.0) < 0.02, report
-        assert report["ground"]["relRMSE"] < 0.06
+        # What is left is the texel's 1.4° extent, Mitsuba's bilinear lookup and the noise. Measured (not
+        # turned / turned 63°): relRMSE 0.86 / 1.34 % with a noise floor of 0.75 / 0.86 %, the ground's
+        # 0.79 / 1.28 %, mean ratio 1 + 4e-4 / 5e-4.
+        assert report["relRMSE"] < 0.015 and abs(report["meanRatio"] - 1.0) < 0.001, report
+        assert report["ground"]["relRMSE"] < 0.014
+        assert report["evaluatorAtGroundPixels"] < 1e-6  # the same light: float32 rounding (measured 2e-7)
 
-        # The rig of the dome turned half round is seen as wrong: the check measures something.
+        # The rig of the dome turned half round is seen as wrong: the check measures something, and the
+        # right rig's error is far below it (measured 54 / 62 %, 63 / 46 times the right rig's).
         (tmp_path / "turned").mkdir()
         turned = hot_texel_scene(tmp_path / "turned", rotate_y=(rotate_y or 0.0) + 180.0)
         wrong = convert(turned, n=1, method="debevec2005", angle=0.0).output_path
-        assert render_check(stage, wrong, resolution=24, spp=128)["relRMSE"] > 0.3
+        wrong_error = render_check(stage, wrong, resolution=24, spp=128)["relRMSE"]
+        assert wrong_error > 0.5 and report["relRMSE"] < wrong_error / 30
 
     def test_a_sample_rig_through_the_command_line(self, tmp_path):
         shutil.copytree(os.path.join(SAMPLES, "courtyard"), tmp_path / "courtyard")
@@ -91,14 +96,18 @@ class TestRenderCheck:
         process = run("render-check", stage, "--resolution", 16, "--spp", 32, "--image", picture, "--json")
         assert process.returncode == 0, process.stderr
         report = json.loads(process.stdout)
-        assert report["lights"] == 16 and report["emitters"] == 16 * 16  # 16 directions per cone
-        assert report["pixels"] > 0 and report["noiseFloor"] > 0 and report["relRMSE"] < 0.5
-        assert report["evaluatorAtGroundPixels"] is not None and os.path.getsize(picture) > 0
+        assert report["lights"] == 16 and report["emitters"] == 16 * CONE_SAMPLES  # 18 directions per cone
+        # At 32 samples the comparison is noise (measured: relRMSE 13.6 %, noise floor 13.9 %): the rig's own
+        # error (1.2 % at 8192 samples, docs/render-check.md) is hidden in it.
+        assert report["pixels"] == 16 * 16 and 0 < report["noiseFloor"] < 0.15
+        assert report["relRMSE"] < 1.05 * report["noiseFloor"]
+        # The evaluator's shadow case at the ground pixels, for this 16-light rig: measured 3.9 %.
+        assert 0.03 < report["evaluatorAtGroundPixels"] < 0.045 and os.path.getsize(picture) > 0
         text = run("render-check", stage, "--resolution", 8, "--spp", 8)
         assert text.returncode == 0 and "rig vs dome: relRMSE" in text.stdout
 
     def test_every_gprim_kind_is_drawn_and_the_domes_own_diffuse_is_kept(self, tmp_path):
-        from usdlightcut.render_check import render_check
+        from usdlightcut.render import render_check
 
         stage_path = hot_texel_scene(tmp_path)
         stage = Usd.Stage.Open(stage_path)
@@ -116,7 +125,8 @@ class TestRenderCheck:
         report = render_check(stage_path, resolution=24, spp=128)
         assert report["skipped"] == [] and report["ground"]["pixels"] > 0
         assert report["evaluatorAtGroundPixels"] is None  # not the evaluator's one-sphere case
-        assert abs(report["meanRatio"] - 1.0) < 0.03 and report["relRMSE"] < 0.06, report
+        # Measured: mean ratio 1 + 1.1e-3, relRMSE 1.04 % with a noise floor of 1.15 %.
+        assert abs(report["meanRatio"] - 1.0) < 0.002 and report["relRMSE"] < 0.012, report
 
     def test_a_mesh_with_bad_indices_is_bad_input(self, tmp_path):
         stage_path = hot_texel_scene(tmp_path)
@@ -184,15 +194,15 @@ class TestProfiles:
 
     @needs_mitsuba
     def test_render_check_reads_a_blender_rig_the_blender_way(self, tmp_path):
-        from usdlightcut.render_check import render_check
+        from usdlightcut.render import render_check
 
         stage = hot_texel_scene(tmp_path, exposure=1.0)
         convert(stage, n=1, method="debevec2005", angle=0.0, profile="blender")
         as_blender = render_check(stage, resolution=16, spp=32, profile="blender")
         by_the_spec = render_check(stage, resolution=16, spp=32)
-        assert abs(as_blender["meanRatio"] - 1.0) < 0.03
+        assert abs(as_blender["meanRatio"] - 1.0) < 0.002  # measured 1 + 8e-4
         # Read by the spec: a quarter of the light, against a dome twice as bright (its exposure).
-        assert by_the_spec["meanRatio"] == pytest.approx(0.125, rel=0.05)
+        assert by_the_spec["meanRatio"] == pytest.approx(0.125, rel=0.002)  # measured 0.12510
 
     def test_profiles_are_checked_and_kept(self, tmp_path):
         from usdlightcut.pipeline import check_rig, publish

@@ -9,7 +9,7 @@ import sys
 import pytest
 
 from usdlightcut import convert
-from usdlightcut.diff import diff_rigs, read_rig
+from usdlightcut.pipeline.diff import diff_rigs, read_rig
 
 from conftest import REPO, SAMPLE_NAMES, SAMPLES
 

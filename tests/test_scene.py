@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 from pxr import Sdf, Usd, UsdGeom, UsdLux, UsdShade
 
-from usdlightcut.scene import analyse_scene
+from usdlightcut.usd.scene import analyse_scene
 
 DOME = "/World/Sky"
 

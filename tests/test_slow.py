@@ -14,8 +14,9 @@ from hypothesis import strategies as st
 from usdlightcut import BadInputError, cut_environment
 from usdlightcut.cli import main
 from usdlightcut.convert import energy_table
-from usdlightcut.rig import Region
-from usdlightcut.sampling import BT709_LUMINANCE, sample_regions
+from usdlightcut.core.rig import Region
+from usdlightcut.core.colour import BT709_LUMINANCE
+from usdlightcut.core.sampling import sample_regions
 from usdlightcut.texture import Texture, load_texture
 
 from conftest import make_dome_stage, reference_solid_angles, write_rgb_exr
@@ -109,11 +110,11 @@ def test_fuzz_texture_loader(valid_exr_bytes, tmp_path_factory, data):
         assert np.all(np.isfinite(texture.rgb)) and np.all(texture.rgb >= 0)
 
 
-OPTIONS = ["-n", "-o", "--dome", "--angle", "--keep-dome", "--sublayer", "--method", "--force", "--json", "-q",
+OPTIONS = ["-n", "-o", "--dome", "--angle", "--keep-dome", "--sublayer", "--wrapper", "--report", "--report-effects", "--method", "--force", "--json", "-q",
            "--maxscript", "--radius", "--multiplier", "--write-json", "--preview", "--preview-width", "--steps",
            "--bad-texels", "--bogus", "-h"]
 VALUES = ["0", "1", "7", "-3", "1e9", "nan", "inf", "abc", "", "/World/Sky", "/Nope", "zero", "clamp", "error",
-          "debevec2005", "180", "180.5", "é☀"]
+          "debevec2005", "180", "180.5", "é☀", "diffuse", "glossy,shadow"]
 
 
 @settings(max_examples=300, deadline=None, suppress_health_check=list(HealthCheck))
@@ -123,7 +124,7 @@ def test_fuzz_command_line(tmp_path_factory, data, capsys):
     folder = tmp_path_factory.mktemp("cli")
     write_rgb_exr(folder / "sky.exr", np.ones((8, 16, 3), np.float32))
     stage = make_dome_stage(folder, "./sky.exr")
-    outputs = {"-o": ".usda", "--sublayer": ".usda", "--maxscript": ".ms", "--write-json": ".json", "--preview": ".png"}
+    outputs = {"-o": ".usda", "--wrapper": ".usda", "--maxscript": ".ms", "--write-json": ".json", "--preview": ".png"}
     argv = [stage]
     for _ in range(data.draw(st.integers(0, 6))):
         option = data.draw(st.sampled_from(OPTIONS))

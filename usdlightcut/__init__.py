@@ -6,19 +6,22 @@ equal energy (Debevec's median cut), makes one DistantLight per region,
 fits them to the dome's irradiance and authors them in a new,
 non-destructive layer.
 
-The data flow, one module each::
+The data flow, one room each::
 
-    stage      → texture → projection → sampling → lights → refit      → writers
-    (USD read)   (EXR)     (latlong)    (median    (E⊥,     (irradiance   (USD layer)
-                                         cut)       angle)   fit)
+    usd.stage  → texture → core.projection → core.sampling → core.lights → core.fit   → usd.layer, writers
+    (USD read)   (EXR)     (latlong, Δω)     (median cut)    (E⊥, angle)   (irradiance)  (rig layer, MaxScript …)
 
-and :mod:`usdlightcut.evaluate` for the error of a rig. ``projection``,
-``sampling``, ``lights``, ``refit`` and ``evaluate`` know nothing of USD;
-``stage`` and ``writers`` know nothing of the cut.
+with :mod:`usdlightcut.evaluation` for the error of a rig,
+:mod:`usdlightcut.budget` for how many lights, :mod:`usdlightcut.pipeline`
+for check, publish and diff, :mod:`usdlightcut.render` for the render check
+and :mod:`usdlightcut.cli` on top. :mod:`usdlightcut.convert` only
+orchestrates. ``core``, ``evaluation`` and ``budget`` know nothing of USD;
+``usd`` knows nothing of how the lights are found (see docs/architecture.md).
 
 Public API
 ----------
--   :func:`convert`: the whole conversion, as ``usdlightcut STAGE`` runs it.
+-   :func:`convert`: the whole conversion, as ``usdlightcut STAGE`` runs it,
+    with its options as keywords or a :class:`ConvertOptions`.
 -   :func:`cut_environment`: the USD-free core on a numpy texture.
 -   :func:`check_rig` / :func:`publish`: is a rig up to date; the publishing
     hook's idempotent regeneration.
@@ -26,31 +29,37 @@ Public API
 -   :class:`BadInputError`: every input problem, as one line.
 """
 
+from usdlightcut.budget import DEFAULT_TOLERANCE, plan_effects
+from usdlightcut.core.cut import DEFAULT_N, CutResult, cut_environment
+from usdlightcut.core.methods import METHODS
+from usdlightcut.core.rig import DistantLight
+from usdlightcut.core.sampling import SAMPLING_METHODS
+from usdlightcut.errors import BadInputError
+from usdlightcut.options import ConvertOptions
 from usdlightcut.version import __version__
 
+try:
+    import pxr
+except ImportError:  # USD absent: the algorithm still works
+    pxr = None
 
-def _register_plugins() -> None:
-    # The schema before anything can use the schema registry (see
-    # usdlightcut.schema), and the UsdValidation validator.
-    try:
-        from usdlightcut.pipeline import register_validator
-        from usdlightcut.schema import register
+if pxr is not None:
+    # The schema before anything can use the schema registry (see usdlightcut.usd.schema).
+    from usdlightcut.usd.schema import register as _register_schema
 
-        register()
-        register_validator()
-    except (ImportError, FileNotFoundError):  # USD absent: the algorithm still works
-        pass
+    _register_schema()
 
+    from usdlightcut.convert import Conversion, convert
+    from usdlightcut.pipeline import (
+        CheckResult,
+        PublishResult,
+        check_rig,
+        evaluate_rig,
+        publish,
+        register_validator,
+    )
 
-_register_plugins()
-
-from usdlightcut.budget import DEFAULT_TOLERANCE, plan_effects  # noqa: E402
-from usdlightcut.convert import DEFAULT_N, Conversion, CutResult, convert, cut_environment  # noqa: E402
-from usdlightcut.errors import BadInputError  # noqa: E402
-from usdlightcut.pipeline import CheckResult, PublishResult, check_rig, evaluate_rig, publish  # noqa: E402
-from usdlightcut.rig import DistantLight  # noqa: E402
-from usdlightcut.methods import METHODS  # noqa: E402
-from usdlightcut.sampling import SAMPLING_METHODS  # noqa: E402
+    register_validator()
 
 __all__ = [
     "BadInputError",
@@ -60,6 +69,7 @@ __all__ = [
     "evaluate_rig",
     "publish",
     "Conversion",
+    "ConvertOptions",
     "CutResult",
     "DEFAULT_N",
     "DEFAULT_TOLERANCE",

@@ -4,12 +4,17 @@ from __future__ import annotations
 
 import os
 
-__all__ = ["BadInputError", "require_file", "EXIT_OK", "EXIT_INTERNAL", "EXIT_BAD_INPUT"]
+__all__ = ["BadInputError", "require_file", "EXIT_OK", "EXIT_INTERNAL", "EXIT_BAD_INPUT", "EXIT_STALE",
+           "EXIT_TOLERANCE_MISSED", "EXIT_DIFFERENT", "EXIT_DIFF_INTERNAL"]
 
-#: Exit codes of the ``usdlightcut`` command.
+#: Exit codes of the ``usdlightcut`` commands, all of them here.
 EXIT_OK = 0
-EXIT_INTERNAL = 1
-EXIT_BAD_INPUT = 2
+EXIT_INTERNAL = 1  #: a bug of ours (one line; USDLIGHTCUT_DEBUG=1 adds the traceback)
+EXIT_BAD_INPUT = 2  #: the input cannot be converted; one line names the problem
+EXIT_STALE = 3  #: ``check``: the rig is missing or out of date
+EXIT_TOLERANCE_MISSED = 5  #: ``--strict``: no N up to ``--max-n`` meets the tolerance
+EXIT_DIFFERENT = 1  #: ``diff``: the rigs differ beyond the tolerances
+EXIT_DIFF_INTERNAL = 4  #: ``diff``: an internal error (1 already means "different")
 
 
 class BadInputError(Exception):

@@ -21,7 +21,7 @@ from typing import Callable
 from pxr import Sdf, Tf
 
 from usdlightcut.errors import BadInputError
-from usdlightcut.writers.markers import JSON_FORMAT, LAYER_KEY, MAXSCRIPT_HEADER, PNG_SOFTWARE
+from usdlightcut.markers import JSON_FORMAT, LAYER_KEY, MAXSCRIPT_HEADER, PNG_SOFTWARE
 
 __all__ = [
     "write_atomic",

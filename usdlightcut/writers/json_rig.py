@@ -21,8 +21,8 @@ from __future__ import annotations
 import json
 from typing import Iterable, Mapping
 
-from usdlightcut.rig import DistantLight, named_lights, rounded, significant
-from usdlightcut.writers.markers import JSON_FORMAT
+from usdlightcut.core.rig import DistantLight, named_lights, rounded, significant
+from usdlightcut.markers import JSON_FORMAT
 
 __all__ = ["FORMAT", "FORMAT_VERSION", "rig_document", "rig_json"]
 

@@ -53,8 +53,8 @@ from typing import Iterable, Mapping
 
 import numpy as np
 
-from usdlightcut.rig import DistantLight, named_lights, rounded
-from usdlightcut.writers.markers import MAXSCRIPT_HEADER
+from usdlightcut.core.rig import DistantLight, named_lights, rounded
+from usdlightcut.markers import MAXSCRIPT_HEADER
 
 __all__ = [
     "usd_to_max",

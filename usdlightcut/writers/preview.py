@@ -5,7 +5,9 @@ Preview pictures of the cut
 -   :func:`tonemap`: linear radiance → 8-bit sRGB, the documented operator.
 -   :func:`preview_image`: the environment with the region borders and a
     marker per light.
--   :func:`save_preview`: as a PNG, atomically.
+-   :func:`preview_png`: as PNG bytes (written by
+    :func:`usdlightcut.writers.files.save_bytes`, atomically).
+-   :func:`require_pillow`: Pillow, or the error that names its extra.
 
 **Operator.** Radiance is box-filtered down to the preview size (energy
 preserving), then scaled so that the log-average luminance of the non-black
@@ -13,7 +15,9 @@ pixels maps to 0.18 (Reinhard et al. 2002's key value; black pixels are left
 out rather than offset by a δ), compressed by Reinhard's global curve on
 luminance ``L/(1 + L)`` applied to R, G and B alike (the hue is kept until a
 channel clips at 1, as a saturated bright blue does), and encoded with the
-sRGB transfer function (IEC 61966-2-1). Pillow draws and writes the image.
+sRGB transfer function (IEC 61966-2-1,
+:func:`usdlightcut.core.colour.encode_srgb`). Pillow draws and writes the
+image.
 
 **Size.** The texture's size, down to at most ``width`` (default 1024)
 columns with the aspect kept.
@@ -38,12 +42,12 @@ from typing import Iterable
 import numpy as np
 
 from usdlightcut.errors import BadInputError
-from usdlightcut.projection.latlong import direction_to_uv
-from usdlightcut.rig import DistantLight, Region
-from usdlightcut.sampling.summed_area import BT709_LUMINANCE
-from usdlightcut.writers.markers import PNG_SOFTWARE
+from usdlightcut.core.projection.latlong import direction_to_uv
+from usdlightcut.core.rig import DistantLight, Region
+from usdlightcut.core.colour import BT709_LUMINANCE, encode_srgb
+from usdlightcut.markers import PNG_SOFTWARE
 
-__all__ = ["tonemap", "preview_image", "preview_png", "preview_size", "DEFAULT_WIDTH", "SOFTWARE"]
+__all__ = ["tonemap", "preview_image", "preview_png", "preview_size", "require_pillow", "DEFAULT_WIDTH", "SOFTWARE"]
 
 DEFAULT_WIDTH = 1024
 SOFTWARE = PNG_SOFTWARE
@@ -53,7 +57,8 @@ MARKER = (230, 30, 30)
 RIM = (255, 255, 255)
 
 
-def _pillow():
+def require_pillow():
+    """Pillow's ``(Image, ImageDraw, PngImagePlugin)``, or a BadInputError naming the extra to install."""
     try:
         from PIL import Image, ImageDraw, PngImagePlugin
     except ImportError:
@@ -122,9 +127,8 @@ def tonemap(radiance: np.ndarray) -> np.ndarray:
     log_average = math.exp(float(np.mean(np.log(positive))))
     key = 0.18 / log_average
     # Reinhard's L/(1 + L) on the scaled luminance, applied to RGB alike.
-    display = np.clip(radiance * (key / (1.0 + key * luminance))[..., None], 0.0, 1.0)
-    encoded = np.where(display <= 0.0031308, 12.92 * display, 1.055 * display ** (1 / 2.4) - 0.055)
-    return np.round(encoded * 255.0).astype(np.uint8)
+    display = radiance * (key / (1.0 + key * luminance))[..., None]
+    return np.round(encode_srgb(display) * 255.0).astype(np.uint8)
 
 
 def preview_image(
@@ -150,7 +154,7 @@ def preview_image(
     width
         Largest width of the picture.
     """
-    Image, ImageDraw, _ = _pillow()
+    Image, ImageDraw, _ = require_pillow()
     height_in, width_in = rgb.shape[:2]
     size = preview_size((width_in, height_in), width)
     picture = Image.fromarray(tonemap(_box_filter(rgb, size)), "RGB")
@@ -174,7 +178,7 @@ def preview_image(
 
 def preview_png(picture) -> bytes:
     """The picture as PNG bytes, tagged as ours (no time stamp: deterministic)."""
-    _, _, PngImagePlugin = _pillow()
+    _, _, PngImagePlugin = require_pillow()
     info = PngImagePlugin.PngInfo()
     info.add_text("Software", SOFTWARE)
     stream = io.BytesIO()

@@ -1,0 +1,170 @@
+"""
+The USD-free core of a conversion: a latlong map → regions → lights
+===================================================================
+
+-   :func:`energy_table`: the summed-area table of luminance × solid angle
+    that every sampling method cuts.
+-   :func:`cut_environment`: a method's regions, their lights and (by
+    default) the irradiance fit, in one call.
+-   :func:`angle_rule`: how a rig's ``inputs:angle`` is set, as recorded.
+
+This module knows nothing of USD.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from time import perf_counter
+
+import numpy as np
+
+from usdlightcut.core.colour import BT709_LUMINANCE
+from usdlightcut.core.fit import refit_environment
+from usdlightcut.core.lights import lights_from_regions
+from usdlightcut.core.methods import DEFAULT_METHOD, method_named
+from usdlightcut.core.projection.latlong import row_solid_angles
+from usdlightcut.core.rig import DistantLight, Region, rotated
+from usdlightcut.core.sampling import SummedAreaTable, luminance_energy, sample_regions
+from usdlightcut.errors import BadInputError
+
+__all__ = ["CutResult", "cut_environment", "energy_table", "angle_rule", "ANGLE_RULE", "DEFAULT_N"]
+
+#: A common fixed N (``-n 64``): about 0.1 % diffuse error on real HDRIs.
+DEFAULT_N = 64
+
+#: Rule that sets ``inputs:angle`` unless ``--angle`` is given.
+ANGLE_RULE = "spread"
+
+
+def angle_rule(angle: float | None) -> str:
+    """
+    How a rig's ``inputs:angle`` is set, as recorded: ``spread`` or ``fixed <degrees>``.
+
+    Examples
+    --------
+    >>> angle_rule(None), angle_rule(0.53)
+    ('spread', 'fixed 0.53')
+    """
+    return ANGLE_RULE if angle is None else f"fixed {float(angle):.10g}"
+
+
+@dataclass
+class CutResult:
+    """The USD-free part of a conversion."""
+
+    lights: list[DistantLight]
+    regions: list[Region]
+    total_energy: float  # luminance ∫ Y dω of the environment
+    timings: dict[str, float] = field(default_factory=dict)
+    luminance_weights: np.ndarray = field(default_factory=lambda: BT709_LUMINANCE.copy())
+
+    @property
+    def energy_captured(self) -> float:
+        """Σ light luminance E⊥ over the environment's ∫ Y dω (1 up to rounding)."""
+        if self.total_energy <= 0:
+            return 1.0 if not self.lights else float("nan")
+        captured = sum(float(light.illuminance @ self.luminance_weights) for light in self.lights)
+        return captured / self.total_energy
+
+
+def _checked_scale(scale) -> np.ndarray:
+    scale = np.ones(3) if scale is None else np.asarray(scale, np.float64)
+    if np.any(scale < 0) or not np.all(np.isfinite(scale)):
+        raise BadInputError(
+            f"the dome's intensity·2^exposure·color is {scale.tolist()}; it must be finite and >= 0"
+        )
+    return scale
+
+
+def energy_table(
+    rgb: np.ndarray, scale: np.ndarray | None = None, luminance_weights: np.ndarray = BT709_LUMINANCE
+) -> SummedAreaTable:
+    """
+    Summed-area table of luminance × solid angle of a latlong map, the
+    input of every sampling method.
+    """
+    height, width = rgb.shape[:2]
+    weights = np.asarray(luminance_weights, np.float64) * _checked_scale(scale)
+    return luminance_energy(rgb, weights, row_solid_angles(height, width))
+
+
+def cut_environment(
+    rgb: np.ndarray,
+    n: int,
+    *,
+    scale: np.ndarray | None = None,
+    rotation: np.ndarray | None = None,
+    method: str = DEFAULT_METHOD,
+    angle: float | None = None,
+    table: SummedAreaTable | None = None,
+    luminance_weights: np.ndarray = BT709_LUMINANCE,
+    regions: list[Region] | None = None,
+    fit_targets: dict | None = None,
+) -> CutResult:
+    """
+    Cut a latlong environment into ``n`` regions and make their lights.
+
+    Parameters
+    ----------
+    rgb
+        ``(H, W, 3)`` linear texture (Rec.709 primaries).
+    n
+        Number of regions.
+    scale
+        RGB factor from texture values to radiance.
+    rotation
+        Dome-to-world rotation of the lights' directions.
+    method
+        A name of :data:`usdlightcut.core.methods.METHODS`.
+    angle
+        Fixed ``inputs:angle`` (degrees) instead of the spread rule.
+    table
+        The map's :func:`energy_table` with the same ``scale``, if already
+        built.
+    luminance_weights
+        Of the texture's colour space (:mod:`usdlightcut.core.colour`).
+    regions
+        The method's regions for ``n``, if already cut (a refined cut, see
+        :func:`usdlightcut.core.sampling.refinable_sampler`).
+    fit_targets
+        A dict to keep the irradiance fit's targets in, across calls on the
+        same map and scale (:func:`usdlightcut.core.fit.refit_environment`).
+
+    Examples
+    --------
+    >>> result = cut_environment(np.ones((32, 64, 3), np.float32), 8)
+    >>> len(result.lights), round(result.energy_captured, 12)
+    (8, 1.0)
+    """
+    if n < 1:
+        raise BadInputError(f"-n must be at least 1, got {n}")
+    if angle is not None and not (0.0 <= angle <= 180.0):
+        raise BadInputError(f"--angle must be between 0 and 180 degrees, got {angle}")
+    scale = _checked_scale(scale)
+    timings = {}
+
+    start = perf_counter()
+    sat = energy_table(rgb, scale, luminance_weights) if table is None else table
+    timings["energy table"] = perf_counter() - start
+
+    spec = method_named(method)
+    start = perf_counter()
+    if regions is None:
+        regions = sample_regions(sat, n, spec.sampler)
+    timings["cut"] = perf_counter() - start
+
+    start = perf_counter()
+    lights = lights_from_regions(
+        rgb, regions, scale=scale, luminance_weights=luminance_weights, angle=angle
+    )
+    timings["region statistics"] = perf_counter() - start
+    if spec.refit:
+        start = perf_counter()
+        lights = refit_environment(rgb, lights, scale=scale, luminance_weights=luminance_weights, targets=fit_targets)
+        # A light the fit gave no energy would cost render time and add nothing.
+        lights = [light for light in lights if np.any(light.illuminance > 0)]
+        timings["irradiance fit"] = perf_counter() - start
+    if rotation is not None:
+        lights = [rotated(light, rotation) for light in lights]
+    return CutResult(lights=lights, regions=regions, total_energy=sat.total, timings=timings,
+                     luminance_weights=np.asarray(luminance_weights, np.float64))

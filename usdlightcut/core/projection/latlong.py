@@ -1,0 +1,258 @@
+"""
+Latitude-longitude projection of the sphere of directions
+=========================================================
+
+The mapping between latlong texels and directions in the dome's local frame,
+as OpenEXR's ``ImfEnvmap.h`` defines it and UsdLux adopts it, and the exact
+solid angle of each texel row:
+
+-   :func:`uv_to_direction` / :func:`direction_to_uv`
+-   :func:`texel_directions`
+-   :func:`row_solid_angles`
+-   :func:`row_polar_edges`
+
+In the dome's local frame, with u from the left edge and v from the top row::
+
+    d(u, v) = (sin(2πu)·sin(πv), cos(πv), −cos(2πu)·sin(πv))
+
+The image centre looks along +Z, u = 0.25 along +X, the top row is +Y and the
+left/right seam is −Z.
+
+References
+----------
+-   OpenEXR, ``ImfEnvmap.h``: ``LatLongMap::direction`` and
+    ``LatLongMap::latLong``.
+-   Pixar, UsdLux ``DomeLight`` schema, ``inputs:texture:format``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = [
+    "uv_to_direction",
+    "direction_to_uv",
+    "texel_directions",
+    "row_solid_angles",
+    "row_polar_edges",
+    "column_azimuths",
+    "row_polar_centres",
+    "block_sums",
+    "coarser_block_sums",
+]
+
+
+def uv_to_direction(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """
+    Map latlong texture coordinates to unit directions in the dome frame.
+
+    Parameters
+    ----------
+    u, v
+        Texture coordinates in [0, 1]; u from the left edge, v from the top
+        row. Broadcast against each other.
+
+    Returns
+    -------
+    numpy.ndarray
+        Unit directions, shape ``broadcast(u, v).shape + (3,)``.
+
+    Examples
+    --------
+    >>> uv_to_direction(0.5, 0.5).round(12) + 0.0
+    array([0., 0., 1.])
+    >>> uv_to_direction(0.25, 0.5).round(12) + 0.0
+    array([1., 0., 0.])
+    >>> uv_to_direction(0.0, 0.0).round(12) + 0.0
+    array([0., 1., 0.])
+    """
+    u = np.asarray(u, dtype=np.float64)
+    v = np.asarray(v, dtype=np.float64)
+    phi = 2.0 * np.pi * u
+    theta = np.pi * v
+    sin_theta = np.sin(theta)
+    return np.stack(
+        np.broadcast_arrays(
+            np.sin(phi) * sin_theta, np.cos(theta), -np.cos(phi) * sin_theta
+        ),
+        axis=-1,
+    )
+
+
+def direction_to_uv(d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """
+    Map directions in the dome frame to latlong texture coordinates.
+
+    The inverse of :func:`uv_to_direction`; ``d`` need not be normalised.
+
+    Parameters
+    ----------
+    d
+        Directions, shape ``(..., 3)``, non-zero.
+
+    Returns
+    -------
+    tuple
+        ``(u, v)`` with u in [0, 1) and v in [0, 1].
+
+    Examples
+    --------
+    >>> u, v = direction_to_uv([1.0, 0.0, 0.0])
+    >>> float(u), float(v)
+    (0.25, 0.5)
+    """
+    d = np.asarray(d, dtype=np.float64)
+    norm = np.linalg.norm(d, axis=-1)
+    cos_theta = np.clip(d[..., 1] / norm, -1.0, 1.0)
+    u = np.mod(0.5 - np.arctan2(d[..., 0], d[..., 2]) / (2.0 * np.pi), 1.0)
+    # mod can return exactly 1.0 for a tiny negative argument.
+    u = np.where(u >= 1.0, 0.0, u)
+    v = np.arccos(cos_theta) / np.pi
+    return u, v
+
+
+def column_azimuths(width: int) -> np.ndarray:
+    """Azimuth φ = 2π·u of each texel column centre, shape ``(width,)``."""
+    return 2.0 * np.pi * (np.arange(width, dtype=np.float64) + 0.5) / width
+
+
+def row_polar_centres(height: int) -> np.ndarray:
+    """Polar angle θ = π·v of each texel row centre, shape ``(height,)``."""
+    return np.pi * (np.arange(height, dtype=np.float64) + 0.5) / height
+
+
+def row_polar_edges(height: int) -> np.ndarray:
+    """Polar angle of each row boundary, θ_j = π·j/H, shape ``(height+1,)``."""
+    return np.pi * np.arange(height + 1, dtype=np.float64) / height
+
+
+def row_solid_angles(height: int, width: int) -> np.ndarray:
+    """
+    Exact solid angle of one texel in each row.
+
+    A texel of row j spans θ ∈ [πj/H, π(j+1)/H] and Δφ = 2π/W, so::
+
+        Δω_j = (2π/W) · (cos(πj/H) − cos(π(j+1)/H))
+
+    The sum over the whole image is 4π up to rounding. The difference of
+    cosines is evaluated as ``2·sin(θ_c)·sin(Δθ/2)`` so that the polar rows
+    keep full relative precision.
+
+    Parameters
+    ----------
+    height, width
+        Texture size in texels.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(height,)``, steradians per texel.
+
+    Examples
+    --------
+    >>> float(row_solid_angles(256, 512).sum() * 512 / (4 * np.pi))
+    1.0
+    """
+    theta_centre = row_polar_centres(height)
+    half_step = 0.5 * np.pi / height
+    return (2.0 * np.pi / width) * 2.0 * np.sin(theta_centre) * np.sin(half_step)
+
+
+def texel_directions(height: int, width: int) -> np.ndarray:
+    """
+    Direction of every texel centre, shape ``(height, width, 3)``.
+
+    Examples
+    --------
+    >>> texel_directions(2, 4)[1, 2].round(6) + 0.0
+    array([-0.5     , -0.707107,  0.5     ])
+    """
+    v = (np.arange(height, dtype=np.float64) + 0.5) / height
+    u = (np.arange(width, dtype=np.float64) + 0.5) / width
+    return uv_to_direction(u[None, :], v[:, None])
+
+
+def coarser_block_sums(energy: np.ndarray, moment: np.ndarray, rows: int, columns: int):
+    """
+    The :func:`block_sums` of blocks twice as large, from those of a
+    ``rows × columns`` grid of blocks (a 2×2 group of blocks covers the same
+    texels as one block of twice the side; a missing half at the edge is
+    empty). Returns ``(energy, moment, rows, columns)`` of the coarser grid.
+
+    Examples
+    --------
+    >>> rgb, dw = np.random.default_rng(1).random((10, 22, 3)), row_solid_angles(10, 22)
+    >>> fine = block_sums(rgb, dw, 2)
+    >>> energy, moment, rows, columns = coarser_block_sums(*fine, 5, 11)
+    >>> coarse = block_sums(rgb, dw, 4)
+    >>> (rows, columns), bool(np.allclose(energy, coarse[0])), bool(np.allclose(moment, coarse[1]))
+    ((3, 6), True, True)
+    """
+    channels = energy.shape[1]
+    rows2, columns2 = -(-rows // 2), -(-columns // 2)
+    pad = ((0, 2 * rows2 - rows), (0, 2 * columns2 - columns))
+    e = np.pad(energy.reshape(rows, columns, channels), pad + ((0, 0),))
+    m = np.pad(moment.reshape(rows, columns, channels, 3), pad + ((0, 0), (0, 0)))
+    e = e.reshape(rows2, 2, columns2, 2, channels).sum(axis=(1, 3))
+    m = m.reshape(rows2, 2, columns2, 2, channels, 3).sum(axis=(1, 3))
+    return e.reshape(rows2 * columns2, channels), m.reshape(rows2 * columns2, channels, 3), rows2, columns2
+
+
+def block_sums(rgb: np.ndarray, row_weights: np.ndarray, block: int) -> tuple[np.ndarray, np.ndarray]:
+    """
+    Energy ``Σ e`` and vector irradiance ``Σ e·d`` of every ``block×block``
+    group of texels of a latlong map, with texel energy
+    ``e = rgb · row_weights[row]`` per channel: shapes ``(B, channels)`` and
+    ``(B, channels, 3)``, blocks in row-major order; edge blocks may be
+    smaller.
+
+    A latlong direction ``(sin θ sin φ, cos θ, −sin θ cos φ)`` is a row
+    factor times a column factor, and within a block of columns starting at
+    φ₀, ``sin(φ₀ + δ) = sin φ₀ cos δ + cos φ₀ sin δ`` (likewise cos) with the
+    same offsets δ in every block; so one matrix product with a fixed
+    ``(block, 3)`` basis reduces the columns (in the texture's own float
+    type: a block's 16 texels lose nothing that matters), a small one the
+    rows: O(W·H).
+
+    Examples
+    --------
+    A constant map as one block has no net direction; a texel's moment
+    is its energy times its direction:
+
+    >>> from usdlightcut.core.projection.latlong import row_solid_angles, texel_directions
+    >>> rgb, dw = np.ones((16, 32, 1)), row_solid_angles(16, 32)
+    >>> energy, moment = block_sums(rgb, dw, 32)
+    >>> bool(np.isclose(energy[0, 0], 4 * np.pi)), bool(np.allclose(moment, 0))
+    (True, True)
+    >>> energy, moment = block_sums(rgb, dw, 1)
+    >>> bool(np.allclose(moment[:, 0], (dw[:, None, None] * texel_directions(16, 32)).reshape(-1, 3)))
+    True
+    """
+    if rgb.dtype not in (np.float32, np.float64):  # integers would truncate the basis, float16 overflow
+        rgb = rgb.astype(np.float32)
+    height, width, channels = rgb.shape
+    rows, columns = -(-height // block), -(-width // block)
+    pad = columns * block - width
+    if pad:
+        rgb = np.pad(rgb, ((0, 0), (0, pad), (0, 0)))
+    offset = (2.0 * np.pi / width) * np.arange(block)
+    basis = np.stack([np.ones(block), np.cos(offset), np.sin(offset)], axis=1).astype(rgb.dtype)
+    # (H, columns, channels, block) @ (block, 3): Σ over the block with [1, cos δ, sin δ].
+    reduced = np.matmul(rgb.reshape(height, columns, block, channels).transpose(0, 1, 3, 2), basis)
+    reduced = reduced.astype(np.float64) * np.asarray(row_weights, np.float64)[:, None, None, None]
+    start = column_azimuths(width)[::block][:columns]
+    sin0, cos0 = np.sin(start)[None, :, None], np.cos(start)[None, :, None]
+    plain = reduced[..., 0]
+    sines = sin0 * reduced[..., 1] + cos0 * reduced[..., 2]  # Σ e sin φ
+    cosines = cos0 * reduced[..., 1] - sin0 * reduced[..., 2]  # Σ e cos φ
+    theta = row_polar_centres(height)
+    row_start = np.arange(0, height, block)
+
+    def by_rows(values: np.ndarray, weights: np.ndarray) -> np.ndarray:
+        return np.add.reduceat(values * weights[:, None, None], row_start, axis=0)
+
+    x = by_rows(sines, np.sin(theta))
+    y = by_rows(plain, np.cos(theta))
+    z = -by_rows(cosines, np.sin(theta))
+    energy = by_rows(plain, np.ones(height)).reshape(rows * columns, channels)
+    return energy, np.stack([x, y, z], axis=-1).reshape(rows * columns, channels, 3)

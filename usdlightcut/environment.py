@@ -1,0 +1,131 @@
+"""
+A dome's texture as the cut and the evaluator need it
+=====================================================
+
+:func:`load_environment` reads the texture of a dome (a
+:class:`usdlightcut.usd.dome.DomeSource`) — from its file, or through the
+asset resolver inside a package — hashes the bytes it read, finds its layout
+and colour space, and resamples it to latlong. A constant dome (no texture)
+is a small uniform map.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+from dataclasses import dataclass, field
+from time import perf_counter
+
+from usdlightcut.core.colour import resolve_color_space
+from usdlightcut.core.projection.resample import detect_layout, to_latlong
+from usdlightcut.errors import BadInputError
+from usdlightcut.progress import Progress
+from usdlightcut.texture import Texture, constant_texture, load_texture
+from usdlightcut.usd.stage import read_texture_bytes
+
+__all__ = ["Environment", "load_environment", "texture_hash"]
+
+
+@dataclass
+class Environment:
+    """A dome's texture as the cut and the evaluator need it: latlong, linear, with its colour space."""
+
+    texture: Texture  #: its ``rgb`` resampled to latlong when the layout is another
+    digest: str  #: :func:`texture_hash` of the bytes read
+    layout: str
+    layout_reason: str
+    color_space: tuple  #: ``(name, luminance weights, where the name came from)``
+    timings: dict[str, float] = field(default_factory=dict)
+
+
+def _in_package(dome) -> bool:
+    """A texture inside a package (``scene.usdz[sky.exr]``), read through the asset resolver."""
+    return dome.texture_path.endswith("]") and not os.path.exists(dome.texture_path)
+
+
+def _load_dome_texture(dome, bad_texels: str) -> Texture:
+    if not dome.texture_asset:
+        return constant_texture()
+    if not _in_package(dome):
+        return load_texture(dome.texture_path, name=dome.texture_asset, bad_texels=bad_texels)
+    if not dome.texture_path.lower().rstrip("]").endswith(".exr"):
+        raise BadInputError(f"texture {dome.texture_asset!r}: inside a package, only OpenEXR (.exr) is read")
+    return load_texture(read_texture_bytes(dome.texture_path), name=dome.texture_asset, bad_texels=bad_texels)
+
+
+def _texture_state(dome):
+    """What tells a texture file changed: size, modification time, inode."""
+    if not dome.texture_asset or _in_package(dome):
+        return None
+    try:
+        status = os.stat(dome.texture_path)
+    except OSError:
+        return None
+    return status.st_size, status.st_mtime_ns, status.st_ino
+
+
+def texture_hash(dome) -> str:
+    """SHA-256 of the dome texture's bytes ("" for a constant dome)."""
+    if not dome.texture_asset:
+        return ""
+    digest = hashlib.sha256()
+    if _in_package(dome):
+        digest.update(read_texture_bytes(dome.texture_path))
+        return digest.hexdigest()
+    try:
+        with open(dome.texture_path, "rb") as stream:
+            for chunk in iter(lambda: stream.read(1 << 22), b""):
+                digest.update(chunk)
+    except OSError as error:
+        raise BadInputError(f"cannot read texture {dome.texture_asset!r}: {error.strerror}") from None
+    return digest.hexdigest()
+
+
+def _layout(dome, texture) -> tuple[str, str]:
+    """The texture's layout and why: as authored, or what ``automatic`` finds."""
+    if dome.texture_format != "automatic":
+        return dome.texture_format, "inputs:texture:format"
+    if not dome.texture_asset:
+        return "latlong", "constant dome"
+    if texture.envmap == "cube":
+        raise BadInputError(
+            f"texture {dome.texture_asset!r} is an OpenEXR cube map (envmap header): "
+            "that layout is not supported; author inputs:texture:format"
+        )
+    height, width = texture.shape
+    return detect_layout(height, width, texture.envmap)
+
+
+def load_environment(dome, *, bad_texels: str = "zero", colorspace: str | None = None,
+                     progress: Progress | None = None) -> Environment:
+    """
+    Read the texture of ``dome`` (:func:`usdlightcut.usd.dome.read_dome`),
+    find its layout and colour space, and resample it to latlong.
+
+    Raises
+    ------
+    BadInputError
+        An unreadable or unsupported texture, or one that changed while it
+        was read.
+    """
+    progress = progress or Progress(enabled=False)
+    timings = {}
+    start = perf_counter()
+    with progress.step("loading texture"):
+        before = _texture_state(dome)
+        digest = texture_hash(dome)
+        texture = _load_dome_texture(dome, bad_texels)
+        if _texture_state(dome) != before:
+            raise BadInputError(f"texture {dome.texture_asset!r} changed while it was being read; run again")
+    layout, layout_reason = _layout(dome, texture)
+    color_space = resolve_color_space(colorspace, dome.texture_color_space, texture.chromaticities)
+    timings["texture"] = perf_counter() - start
+    if layout != "latlong":
+        start = perf_counter()
+        with progress.step(f"resampling the {layout} map to latlong"):
+            try:
+                texture.rgb = to_latlong(texture.rgb, layout)
+            except ValueError as error:
+                raise BadInputError(f"texture {dome.texture_asset!r}: {error}") from None
+        timings["resample"] = perf_counter() - start
+    return Environment(texture, digest, layout, layout_reason, color_space, timings)

@@ -1,0 +1,70 @@
+"""
+What every effect of the evaluator is made of
+=============================================
+
+An effect of :class:`usdlightcut.evaluation.DomeReference` is a class,
+named in its table of effects, that
+
+-   is made from a :class:`Dome` and a fraction of its default block count
+    (``cells``): it computes the dome's truth once, and its
+    ``aggregation`` (what a quarter of the blocks changes, how many texels
+    a block holds), or None if it has none;
+-   ``measure(rig, report)``: the error of a :class:`RigLighting` against
+    that truth, as entries of the report (the report so far is given, so
+    that the render cost can read the diffuse error just measured).
+
+This module knows nothing of USD.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from usdlightcut.core.rig import DistantLight
+from usdlightcut.evaluation.blocks import BlockSums
+
+__all__ = ["Dome", "RigLighting", "Truth"]
+
+
+@dataclass(frozen=True)
+class Dome:
+    """What every truth is computed from."""
+
+    rgb: np.ndarray  #: ``(H, W, 3)`` latlong texture
+    scale: np.ndarray  #: RGB factor from texture to radiance
+    rotation: np.ndarray  #: dome-to-world rotation
+    luminance_weights: np.ndarray  #: of the texture's colour space
+    sums: BlockSums  #: the map's block sums, shared by every truth
+    energy: float  #: its luminance ``∫ Y dω``, in float64 from the texels
+    up: np.ndarray  #: the world's up (the ground normal of the shadow case)
+    glossy_alpha: tuple  #: GGX roughnesses α of the glossy effect
+
+    @property
+    def options(self) -> dict:
+        """The keywords that every ``environment_*`` truth function takes."""
+        return dict(scale=self.scale, rotation=self.rotation, luminance_weights=self.luminance_weights,
+                    sums=self.sums)
+
+
+@dataclass(frozen=True)
+class RigLighting:
+    """What a renderer adds up on a surface: the rig's lights and what of the dome still lights."""
+
+    lights: list[DistantLight]  #: as they light diffuse surfaces
+    specular_lights: list[DistantLight]  #: as they light glossy surfaces
+    dome_diffuse: float = 0.0  #: the dome's own diffuse multiplier beside the rig
+    dome_specular: float = 0.0  #: the dome's own specular multiplier beside the rig
+
+
+class Truth(Protocol):
+    """The dome's truth of one effect, against which rigs are measured."""
+
+    cells: int
+    aggregation: dict | None
+
+    def __init__(self, dome: Dome, fraction: float) -> None: ...
+
+    def measure(self, rig: RigLighting, report: dict) -> dict: ...

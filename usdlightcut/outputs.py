@@ -1,0 +1,182 @@
+"""
+Every file a conversion writes, checked before and written whole
+================================================================
+
+-   :func:`check_outputs`: before any work, every planned output is
+    writable, distinct and not the input stage.
+-   :func:`write_outputs`: the rig layer (with its LOD variants), the
+    ``--sublayer`` wrapper, the MaxScript, the JSON and the previews, each
+    written to a temporary file and renamed.
+-   :class:`RigRecord`: what the outputs record of the conversion.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from usdlightcut.core.colour import COLOR_SPACES, USD_LABELS
+from usdlightcut.core.cut import CutResult, angle_rule
+from usdlightcut.core.lights import lights_from_regions
+from usdlightcut.core.methods import method_named
+from usdlightcut.core.profiles import Profile, authored_animation, authored_lights
+from usdlightcut.core.sampling import SummedAreaTable, sample_regions
+from usdlightcut.errors import BadInputError
+from usdlightcut.options import ConvertOptions
+from usdlightcut.paths import portable_path, preview_step_paths
+from usdlightcut.usd.layer import build_rig_layer
+from usdlightcut.usd.wrapper import build_wrapper_layer
+from usdlightcut.usd.dome import DomeSource, dome_inputs_hash
+from usdlightcut.version import __version__
+from usdlightcut.writers import check_output, rig_json, rig_maxscript, save_bytes, save_layer, save_text
+from usdlightcut.writers.maxscript import DEFAULT_RADIUS
+from usdlightcut.writers.preview import DEFAULT_WIDTH, preview_image, preview_png
+
+__all__ = ["RigRecord", "check_outputs", "write_outputs"]
+
+
+def check_outputs(stage_path: str, planned: list[tuple[str, str]], *, force: bool) -> list[tuple[str, str]]:
+    """Every output ``(path, kind)`` checked before anything is written: writable, distinct, not the input."""
+    seen: set[str] = set()
+    for path, kind in planned:
+        real = os.path.realpath(path)
+        if real == os.path.realpath(stage_path):
+            raise BadInputError(f"output {path!r} is the input stage; usdlightcut never edits its input")
+        if real in seen:
+            raise BadInputError(f"two outputs are the same file {path!r}")
+        seen.add(real)
+        check_output(path, kind, force=force)
+    return list(planned)
+
+
+@dataclass(frozen=True)
+class RigRecord:
+    """What a conversion's outputs record of it, beside the lights."""
+
+    stage_path: str
+    dome: DomeSource
+    options: ConvertOptions  #: checked
+    n: int  #: the N written (the budget's choice with ``-n auto``)
+    digest: str  #: the texture's hash
+    color_space: tuple  #: ``(name, luminance weights, where the name came from)``
+    budget: dict  #: how N and the dome mode were chosen (``nRule``, ``tolerance`` …)
+    timing: dict  #: the source stage's ``timeCodesPerSecond``/``framesPerSecond``
+
+    def metadata(self, result: CutResult, beside: str) -> dict:
+        """Provenance, with the source stage relative to the file it goes in."""
+        dome, options = self.dome, self.options
+        return {
+            "version": __version__,
+            "sourceStage": portable_path(self.stage_path, os.path.dirname(os.path.abspath(beside))),
+            "sourceDome": dome.path,
+            "textureAsset": dome.texture_asset,
+            "n": int(self.n),
+            "regions": len(result.regions),
+            "lights": len(result.lights),
+            "method": options.method,
+            "angleRule": angle_rule(options.angle),
+            "luminance": ",".join(f"{w:.6f}" for w in self.color_space[1]),
+            "colorSpace": self.color_space[0],
+            "colorSpaceSource": self.color_space[2],
+            "time": "earliest" if dome.time is None else f"{dome.time:g}",
+            "animatedSamples": len(dome.animated_times),
+            "badTexels": options.bad_texels,
+            "domeMode": options.dome_mode,
+            "profile": options.profile,
+            **self.budget,
+        }
+
+    def provenance(self, count: int, cut: CutResult) -> dict:
+        """What each rig (and each LOD variant) records for ``check``."""
+        return {**self._shared(), "n": int(count), "regions": len(cut.regions), "lights": len(cut.lights)}
+
+    def _shared(self) -> dict:
+        options = self.options
+        return {
+            "sourceDome": self.dome.path,
+            "textureAsset": self.dome.texture_asset,
+            "textureHash": self.digest,
+            "domeHash": dome_inputs_hash(self.dome),
+            "method": options.method,
+            "angleRule": angle_rule(options.angle),
+            "colorSpace": self.color_space[0],
+            "domeMode": options.dome_mode,
+            "toolVersion": __version__,
+        }
+
+
+def _rig_layer(record: RigRecord, result: CutResult, renderer: Profile, animation: dict | None,
+               cut_at: Callable[[int], CutResult], output: str):
+    """The rig layer of ``result``, with a LOD variant per ``--variants`` count."""
+    dome, options, n = record.dome, record.options, record.n
+    variants = list(options.variants or ())
+    lod = None
+    if variants:
+        lod = {}
+        for count in variants:
+            cut = result if count == n else cut_at(count)
+            lod[f"n{count}"] = (authored_lights(renderer, cut.lights, dome), record.provenance(count, cut))
+    shared = record._shared()
+    return build_rig_layer(
+        dome.path,
+        authored_lights(renderer, result.lights, dome),
+        parent_to_world=dome.parent_to_world,
+        dome_mode=options.dome_mode,
+        animation=authored_animation(renderer, animation),
+        timing=record.timing,
+        metadata={**record.metadata(result, output), "textureHash": shared["textureHash"],
+                  "domeHash": shared["domeHash"], **({"variants": ",".join(map(str, variants))} if variants else {})},
+        provenance=record.provenance(n, result),
+        variants=lod,
+        default_variant=(f"n{n}" if variants and n in variants else None),
+        emission={
+            # What the dome gives diffuse and specular surfaces, as the renderer reads it.
+            "diffuse": dome.diffuse if renderer.dome_multipliers else 1.0,
+            "specular": dome.specular if renderer.dome_multipliers else 1.0,
+            "carried": dome.carried,
+            "schemas": dome.applied_schemas,
+            # Only a Gf.ColorSpace name goes on the lights' colours.
+            "colorSpace": USD_LABELS.get(COLOR_SPACES.get(record.color_space[0].lower(), "")),
+        },
+        extension=os.path.splitext(output)[1].lstrip(".") or "usda",
+    )
+
+
+def _write_previews(record: RigRecord, rgb: np.ndarray, result: CutResult, table: SummedAreaTable) -> None:
+    """The ``--preview`` picture of the cut, and with ``--steps`` one per round of splitting."""
+    dome, options = record.dome, record.options
+    width = options.preview_width or DEFAULT_WIDTH
+    picture = preview_image(rgb, result.regions, result.lights, rotation=dome.rotation, width=width)
+    save_bytes(preview_png(picture), options.preview)
+    if not options.steps:
+        return
+    for k, path in preview_step_paths(options.preview):
+        regions = sample_regions(table, 2**k, method_named(options.method).sampler)
+        lights = lights_from_regions(rgb, regions, scale=dome.radiance_scale, luminance_weights=record.color_space[1],
+                                     rotation=dome.rotation, angle=options.angle)
+        save_bytes(preview_png(preview_image(rgb, regions, lights, rotation=dome.rotation, width=width)), path)
+
+
+def write_outputs(record: RigRecord, stage, rgb: np.ndarray, result: CutResult, table: SummedAreaTable, *,
+                  animation: dict | None, cut_at: Callable[[int], CutResult]) -> None:
+    """Every output of the conversion ``record``, each written whole or not at all."""
+    options, stage_path = record.options, record.stage_path
+    output, wrapper = options.output_path(stage_path), options.wrapper_path(stage_path)
+    save_layer(_rig_layer(record, result, options.renderer(), animation, cut_at, output), output)
+    if wrapper:
+        save_layer(build_wrapper_layer(stage.GetRootLayer(), stage_path, output, wrapper), wrapper)
+    up_axis = record.dome.up_axis
+    if options.maxscript:
+        text = rig_maxscript(result.lights, metadata=record.metadata(result, options.maxscript), up_axis=up_axis,
+                             radius=DEFAULT_RADIUS if options.radius is None else options.radius,
+                             multiplier=options.multiplier)
+        save_text(text, options.maxscript)
+    if options.json_path:
+        height, width = rgb.shape[:2]
+        save_text(rig_json(result.lights, metadata=record.metadata(result, options.json_path), up_axis=up_axis,
+                           texture_size=(width, height)), options.json_path)
+    if options.preview:
+        _write_previews(record, rgb, result, table)

@@ -1,0 +1,161 @@
+"""
+Texture loading
+===============
+
+-   :class:`Texture`: linear RGB texels of an environment map and what was
+    read to get them.
+-   :func:`load_texture`: read an OpenEXR file (path or bytes), or, with
+    the ``oiio`` extra, any image OpenImageIO reads (Radiance ``.hdr``,
+    float TIFF …).
+-   :func:`constant_texture`: the texture of a dome without a texture file.
+
+Only the channels needed are read: the header is read first and the
+channels are chosen by name. A file with other channels than those (and
+alpha) — render passes, depth — has only the chosen ones decoded (as
+float32, by OpenEXR itself), so a dozen passes cost what the RGB costs; a
+plain RGB(A) file is decoded whole, straight into one interleaved array that
+is used without a copy. From bytes (a texture inside a usdz package) the
+whole part is decoded.
+
+Channel choice, in order: ``R``, ``G``, ``B``; a layer group with R, G, B
+(``diffuse.R`` …, the first by name); a luminance channel ``Y`` (or
+``layer.Y``), used for all three channels without being copied. Anything
+else is rejected, naming the channels found. In a multi-part file the first
+part with such channels is used.
+
+The display window is the environment: a smaller (or offset) data window is
+placed in it, black around.
+
+**Bad texels** (:data:`BAD_TEXEL_POLICIES`) — NaN, ±inf and negative values
+are counted (:attr:`Texture.bad_texels`) and, by ``bad_texels``:
+
+-   ``"zero"`` (default): all become 0 — they carry no light we can trust;
+-   ``"clamp"``: +inf becomes the channel's largest finite value, NaN,
+    −inf and negatives become 0;
+-   ``"error"``: the texture is refused.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from usdlightcut.diagnostics import captured_stderr
+from usdlightcut.errors import BadInputError, require_file
+from usdlightcut.texture.exr import data_and_display_windows, decode_exr, envmap_hint, in_display_window, library_error
+from usdlightcut.texture.hygiene import BAD_KINDS, BAD_TEXEL_POLICIES, repair_bad_texels
+from usdlightcut.texture.oiio import read_with_openimageio
+
+__all__ = [
+    "Texture",
+    "load_texture",
+    "constant_texture",
+    "CONSTANT_TEXTURE_SIZE",
+    "BAD_TEXEL_POLICIES",
+]
+
+#: Grid used for a dome without a texture: fine enough for N in the
+#: thousands, small enough to cost nothing.
+CONSTANT_TEXTURE_SIZE = (128, 256)
+
+
+@dataclass
+class Texture:
+    """
+    Attributes
+    ----------
+    rgb
+        ``(H, W, 3)`` float32 (or a float32 view), linear values.
+    channels
+        The channel names that were read, e.g. ``"R,G,B"`` or ``"Y"``.
+    envmap
+        The EXR header's ``envmap`` hint (``"latlong"``, ``"cube"``) or None.
+    chromaticities
+        The EXR header's primaries and white point (8 floats) or None.
+    bad_texels
+        Texels with a NaN, +inf, −inf or negative channel (keys ``nan``,
+        ``posinf``, ``neginf``, ``negative``), before repair.
+    """
+
+    rgb: np.ndarray
+    channels: str
+    envmap: str | None = None
+    bad_texels: dict[str, int] = field(default_factory=lambda: dict.fromkeys(BAD_KINDS, 0))
+    chromaticities: tuple[float, ...] | None = None
+
+    @property
+    def repaired_texels(self) -> int:
+        """Texels that had at least one bad channel."""
+        return self.bad_texels.get("any", sum(self.bad_texels.values()))
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.rgb.shape[0], self.rgb.shape[1]
+
+
+def constant_texture() -> Texture:
+    """A texture of ones: the radiance of a dome is then its colour × intensity."""
+    rgb = np.broadcast_to(np.float32(1.0), CONSTANT_TEXTURE_SIZE + (3,))
+    return Texture(rgb=rgb, channels="constant")
+
+
+def load_texture(source: str | bytes, name: str | None = None, *, bad_texels: str = "zero") -> Texture:
+    """
+    Decode an OpenEXR environment map.
+
+    Parameters
+    ----------
+    source
+        A file path, or the file's bytes (e.g. from inside a usdz package).
+    name
+        How to name the file in messages; defaults to ``source`` if a path.
+    bad_texels
+        One of :data:`BAD_TEXEL_POLICIES`.
+
+    Returns
+    -------
+    Texture
+
+    Raises
+    ------
+    BadInputError
+        Missing, unreadable, corrupt, empty or channel-less files, and bad
+        texels under ``bad_texels="error"``.
+    """
+    if bad_texels not in BAD_TEXEL_POLICIES:
+        raise BadInputError(f"--bad-texels must be one of {', '.join(BAD_TEXEL_POLICIES)}, not {bad_texels!r}")
+    if name is None:
+        name = source if isinstance(source, str) else "<bytes>"
+    if isinstance(source, str):
+        require_file(source, "texture", name)
+    if isinstance(source, str) and not source.lower().endswith(".exr"):
+        pixels, used, header = read_with_openimageio(source, name)
+        counts = repair_bad_texels(pixels, bad_texels, name)
+        rgb = np.broadcast_to(pixels, pixels.shape[:2] + (3,))
+        return Texture(rgb=rgb, channels=used, bad_texels=counts)
+    messages: list[str] = []
+    with captured_stderr(messages, descriptors=(1, 2)):
+        decoded = decode_exr(source, name)
+    problem = library_error(messages)
+    if problem is not None or decoded is None:
+        raise BadInputError(
+            f"EXR texture {name!r} is corrupt or truncated: {problem or 'no image data'}"
+        )
+    pixels, used, header = decoded
+    windows = data_and_display_windows(header)
+    if windows is not None:
+        pixels = in_display_window(pixels, *windows)
+    if pixels.shape[0] == 0 or pixels.shape[1] == 0:
+        raise BadInputError(f"texture {name!r} has no pixels ({pixels.shape[1]}x{pixels.shape[0]})")
+    if pixels.dtype != np.float32:
+        # Half data read from bytes: one conversion, then fast float32 maths.
+        pixels = pixels.astype(np.float32)
+    counts = repair_bad_texels(pixels, bad_texels, name)
+    # A luminance channel stands for all three without being copied.
+    rgb = np.broadcast_to(pixels, pixels.shape[:2] + (3,))
+    chromaticities = header.get("chromaticities")
+    if chromaticities is not None:
+        chromaticities = tuple(float(c) for c in np.asarray(chromaticities, np.float64).ravel())
+    return Texture(rgb=rgb, channels=used, envmap=envmap_hint(header), bad_texels=counts,
+                   chromaticities=chromaticities)

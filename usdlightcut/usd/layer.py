@@ -1,0 +1,332 @@
+"""
+The rig as a USD layer
+======================
+
+-   :func:`build_rig_layer`: an anonymous ``Sdf.Layer`` holding the rig.
+-   :func:`build_wrapper_layer`: a stage that sublayers the rig over the
+    source, for ``--sublayer``.
+-   :func:`light_orientation`: the quaternion that turns a light's +Z to a
+    direction, and :func:`orientation_direction`, its inverse.
+
+The layer is authored through Sdf only, so it is the same whatever schemas
+the reader has registered, and it holds, in this order:
+
+-   ``over`` the dome's ancestors;
+-   ``over`` the dome, by the dome mode: ``inputs:diffuse = 0`` and
+    ``inputs:specular = 0`` (it stays visible to the camera but no longer
+    lights; the default), only ``inputs:diffuse = 0`` (hybrid),
+    ``active = false`` (deactivate), or nothing (add);
+-   ``def Scope "<dome>_lightcut"`` beside the dome, so the lights inherit the
+    dome parent's transform, holding ``light_000``, ``light_001`` … in
+    decreasing energy (then by region position).
+
+Each light is a ``DistantLight`` with ``inputs:normalize = true``, so that
+its illuminance on a facing surface is ``intensity · color`` whatever its
+angle, and one xform op turning its local +Z towards the source: an
+``xformOp:orient``, or, under a non-uniformly scaled or sheared parent, an
+``xformOp:transform`` that cancels the parent's distortion.
+
+Precision (part of the layer-diff contract): that of
+:func:`usdlightcut.core.rig.rounded` — intensity to 7 significant digits, colour
+to 7 decimals, angle to 1e-4 degree — and quaternion components to 1e-9; the
+attribute types are those of UsdLux (float, color3f) and ``quatd``. Layer metadata records what made the
+layer, never a time or an absolute path.
+"""
+
+from __future__ import annotations
+
+from typing import Iterable, Mapping
+
+import numpy as np
+from pxr import Gf, Sdf
+
+from usdlightcut.core.effects import DOME_MODES
+from usdlightcut.errors import BadInputError
+from usdlightcut.usd.orientation import light_orientation, quaternion_matrix
+from usdlightcut.core.rig import DistantLight, named_lights, rounded, significant
+from usdlightcut.usd.schema import LIGHT_API, RIG_API
+from usdlightcut.markers import LAYER_KEY
+
+__all__ = [
+    "build_rig_layer",
+    "set_metadata",
+    "rig_scope_path",
+    "METADATA_KEY",
+]
+
+METADATA_KEY = LAYER_KEY
+
+def _is_similarity(linear: np.ndarray) -> bool:
+    """A rotation times a uniform scale: directions survive it unbent."""
+    singular = np.linalg.svd(linear, compute_uv=False)
+    return bool(singular[0] - singular[-1] <= 1e-9 * singular[0])
+
+
+def _light_transform(direction: np.ndarray, parent: np.ndarray) -> tuple[str, object]:
+    """
+    The light's one xform op: ``orient`` under a parent that only rotates
+    (and scales uniformly); under a non-uniformly scaled or sheared parent,
+    a ``transform`` that cancels it, so the light's world matrix is a pure
+    rotation and every reading of its direction (the transformed −Z, or the
+    rotation with scale removed) agrees.
+    """
+    if _is_similarity(parent):
+        local = np.linalg.solve(parent, direction)
+        quaternion = [round(c, 9) + 0.0 for c in light_orientation(local / np.linalg.norm(local))]
+        return "xformOp:orient", Gf.Quatd(*quaternion)
+    world = quaternion_matrix(light_orientation(direction))
+    local = np.linalg.solve(parent, world)  # parent · local = world
+    rows = [[significant(float(local[j, i]), 10) for j in range(3)] + [0.0] for i in range(3)]
+    # Gf matrices act on row vectors: the transpose of the column form.
+    return "xformOp:transform", Gf.Matrix4d(*rows, [0.0, 0.0, 0.0, 1.0])
+
+
+def rig_scope_path(dome_path: str) -> Sdf.Path:
+    """``<dome parent>/<dome name>_lightcut``."""
+    dome = Sdf.Path(dome_path)
+    return dome.GetParentPath().AppendChild(dome.name + "_lightcut")
+
+
+def _attribute(prim: Sdf.PrimSpec, name: str, type_name, value, variability=None):
+    spec = Sdf.AttributeSpec(
+        prim, name, type_name, variability or Sdf.VariabilityVarying, declaresCustom=False
+    )
+    spec.default = value
+    return spec
+
+
+def set_metadata(layer: Sdf.Layer, metadata: Mapping[str, object]) -> None:
+    layer.customLayerData = {METADATA_KEY: dict(sorted(metadata.items()))}
+
+
+#: Attributes of ``LightcutRigAPI`` (schemas/usdLightcut) and their types.
+RIG_ATTRIBUTES = {
+    "sourceDome": Sdf.ValueTypeNames.String,
+    "textureAsset": Sdf.ValueTypeNames.String,
+    "textureHash": Sdf.ValueTypeNames.String,
+    "domeHash": Sdf.ValueTypeNames.String,
+    "method": Sdf.ValueTypeNames.Token,
+    "n": Sdf.ValueTypeNames.Int,
+    "regions": Sdf.ValueTypeNames.Int,
+    "lights": Sdf.ValueTypeNames.Int,
+    "angleRule": Sdf.ValueTypeNames.String,
+    "colorSpace": Sdf.ValueTypeNames.Token,
+    "domeMode": Sdf.ValueTypeNames.Token,
+    "toolVersion": Sdf.ValueTypeNames.String,
+}
+
+#: Variant set of a rig with several levels of detail, and its no-rig variant.
+LOD_VARIANT_SET = "lightcutLOD"
+DOME_VARIANT = "dome"
+
+
+def _apply(prim: Sdf.PrimSpec, *schemas: str) -> None:
+    """Prepend applied API ``schemas`` to the prim (none: nothing authored)."""
+    if schemas:
+        prim.SetInfo("apiSchemas", Sdf.TokenListOp.Create(prependedItems=list(schemas)))
+
+
+def _author_carried(prim: Sdf.PrimSpec, carried) -> None:
+    """The dome's shadow inputs and link collections, on a light."""
+    for name, kind, value in carried:
+        if kind == "relationship":
+            relationship = Sdf.RelationshipSpec(prim, name, custom=False)
+            for target in value:
+                relationship.targetPathList.explicitItems.append(Sdf.Path(target))
+            continue
+        type_name = Sdf.ValueTypeNames.Find(kind)
+        variability = Sdf.VariabilityUniform if name.startswith("collection:") else Sdf.VariabilityVarying
+        _attribute(prim, name, type_name, value, variability)
+
+
+#: What a rig layer does to its dome (``--dome-mode``).
+
+
+def _animate(prim: Sdf.PrimSpec, intensity, color, animation: Mapping, sums: np.ndarray) -> None:
+    """
+    The dome's animated emission on one light: its defaults at the
+    conversion time and its samples, each input scaled the way E⊥ is.
+    """
+    peak = float(np.max(sums)) or 1.0
+    relative = np.asarray(sums, np.float64) / peak
+    base = animation["emission"]
+    # Defaults: the dome's inputs at the conversion time, carried the same way.
+    intensity.default = significant(base["intensity"] * peak)
+    color.default = Gf.Vec3f(*[round(float(c), 7) + 0.0 for c in relative * np.asarray(base["color"])])
+    if base["exposure"]:
+        _attribute(prim, "inputs:exposure", Sdf.ValueTypeNames.Float, float(base["exposure"]))
+    if base["temperature"] is not None:
+        _attribute(prim, "inputs:enableColorTemperature", Sdf.ValueTypeNames.Bool, True)
+        _attribute(prim, "inputs:colorTemperature", Sdf.ValueTypeNames.Float, float(base["temperature"]))
+    layer = prim.layer
+    for name, samples in animation["inputs"]:
+        if name == "inputs:intensity":
+            spec, convert_value = intensity, lambda v: significant(float(v) * peak)
+        elif name == "inputs:color":
+            spec, convert_value = color, lambda v: Gf.Vec3f(*[round(float(c), 7) + 0.0 for c in relative * np.asarray(v)])
+        else:
+            type_name = {"inputs:exposure": Sdf.ValueTypeNames.Float,
+                         "inputs:colorTemperature": Sdf.ValueTypeNames.Float,
+                         "inputs:enableColorTemperature": Sdf.ValueTypeNames.Bool}[name]
+            spec = prim.attributes[name] if name in prim.attributes else Sdf.AttributeSpec(
+                prim, name, type_name, Sdf.VariabilityVarying, declaresCustom=False)
+            convert_value = bool if name == "inputs:enableColorTemperature" else float
+        for time, value in samples:
+            layer.SetTimeSample(spec.path, time, convert_value(value))
+
+
+def _author_rig(
+    parent_spec, dome: Sdf.Path, lights, parent: np.ndarray, dome_mode: str, provenance, emission, animation=None
+) -> None:
+    """The dome override and the rig scope, under ``parent_spec`` (a prim or a variant)."""
+    if dome_mode not in DOME_MODES:
+        raise BadInputError(f"--dome-mode must be one of {', '.join(DOME_MODES)}, not {dome_mode!r}")
+    if dome_mode in ("replace", "hybrid", "deactivate"):
+        dome_spec = Sdf.PrimSpec(parent_spec, dome.name, Sdf.SpecifierOver)
+        if dome_mode == "deactivate":
+            dome_spec.active = False
+        else:
+            _attribute(dome_spec, "inputs:diffuse", Sdf.ValueTypeNames.Float, 0.0)
+            if dome_mode == "replace":
+                _attribute(dome_spec, "inputs:specular", Sdf.ValueTypeNames.Float, 0.0)
+    emission = dict(emission)
+    if dome_mode == "hybrid":  # the dome keeps the specular, the lights take the rest
+        emission["specular"] = 0.0
+
+    scope = Sdf.PrimSpec(parent_spec, rig_scope_path(str(dome)).name, Sdf.SpecifierDef, "Scope")
+    if provenance:
+        _apply(scope, RIG_API)
+        for key, type_name in RIG_ATTRIBUTES.items():
+            if key in provenance:
+                _attribute(scope, f"lightcut:{key}", type_name, provenance[key], Sdf.VariabilityUniform)
+    for name, light in named_lights(lights):
+        prim = Sdf.PrimSpec(scope, name, Sdf.SpecifierDef, "DistantLight")
+        op_name, op_value = _light_transform(light.direction, parent)
+        values = rounded(light)
+        _attribute(prim, "inputs:angle", Sdf.ValueTypeNames.Float, values["angle"])
+        color = _attribute(prim, "inputs:color", Sdf.ValueTypeNames.Color3f, Gf.Vec3f(*values["color"]))
+        if emission.get("colorSpace") not in (None, "lin_rec709_scene"):
+            color.SetInfo("colorSpace", emission["colorSpace"])
+        intensity = _attribute(prim, "inputs:intensity", Sdf.ValueTypeNames.Float, values["intensity"])
+        if animation and tuple(light.region) in animation["sums"]:
+            _animate(prim, intensity, color, animation, animation["sums"][tuple(light.region)])
+        _attribute(prim, "inputs:normalize", Sdf.ValueTypeNames.Bool, True)
+        for name in ("diffuse", "specular"):
+            if emission.get(name, 1.0) != 1.0:
+                _attribute(prim, f"inputs:{name}", Sdf.ValueTypeNames.Float, float(emission[name]))
+        _author_carried(prim, emission.get("carried", ()))
+        _apply(prim, *([LIGHT_API] if provenance else []), *emission.get("schemas", ()))
+        if provenance:
+            _attribute(prim, "lightcut:energyFraction", Sdf.ValueTypeNames.Double,
+                       significant(light.energy_fraction, 9), Sdf.VariabilityUniform)
+            _attribute(prim, "lightcut:region", Sdf.ValueTypeNames.Int4,
+                       Gf.Vec4i(*(int(v) for v in light.region)), Sdf.VariabilityUniform)
+        op_type = Sdf.ValueTypeNames.Quatd if op_name == "xformOp:orient" else Sdf.ValueTypeNames.Matrix4d
+        _attribute(prim, op_name, op_type, op_value)
+        _attribute(
+            prim, "xformOpOrder", Sdf.ValueTypeNames.TokenArray, [op_name], Sdf.VariabilityUniform
+        )
+
+
+def build_rig_layer(
+    dome_path: str,
+    lights: Iterable[DistantLight],
+    *,
+    parent_to_world: np.ndarray | None = None,
+    dome_mode: str = "replace",
+    metadata: Mapping[str, object] | None = None,
+    provenance: Mapping[str, object] | None = None,
+    variants: Mapping[str, tuple[Iterable[DistantLight], Mapping[str, object]]] | None = None,
+    default_variant: str | None = None,
+    emission: Mapping[str, object] | None = None,
+    animation: Mapping[tuple, list] | None = None,
+    timing: Mapping[str, float] | None = None,
+    extension: str = "usda",
+) -> Sdf.Layer:
+    """
+    Author the rig for the dome at ``dome_path`` in a new anonymous layer.
+
+    Parameters
+    ----------
+    dome_path
+        The source dome's prim path.
+    lights
+        The lights, directions in the world frame; named and ordered by
+        :func:`usdlightcut.core.rig.named_lights`.
+    parent_to_world
+        Linear part of the dome parent's local-to-world transform; each
+        light's direction is taken into that frame so that, inherited, it
+        points the right way in the world.
+    dome_mode
+        One of :data:`DOME_MODES`: ``replace`` (the dome's diffuse and
+        specular off: it stays visible to the camera), ``hybrid`` (the dome
+        keeps its specular, the lights get ``inputs:specular = 0``), ``add``
+        (the dome untouched: its light counts twice), ``deactivate`` (the
+        dome ``active = false``).
+    metadata
+        Entries of ``customLayerData["usdlightcut"]``.
+    provenance
+        Values of the ``LightcutRigAPI`` attributes (see
+        :data:`RIG_ATTRIBUTES`); with it, the scope gets ``LightcutRigAPI``
+        and each light ``LightcutLightAPI``.
+    variants
+        Levels of detail: variant name → (lights, provenance). Then the rig
+        (dome override and scope) is authored inside the variants of
+        :data:`LOD_VARIANT_SET` on the dome's parent, with a
+        :data:`DOME_VARIANT` that leaves the dome lighting, and ``lights`` is
+        not used.
+    default_variant
+        The variant selected in the layer.
+    emission
+        What every light inherits from the dome: ``diffuse`` and
+        ``specular`` multipliers, ``carried`` properties (ShadowAPI inputs,
+        link collections; see :attr:`usdlightcut.usd.dome.DomeSource.carried`)
+        and ``schemas`` to apply.
+    animation
+        Region (as a tuple) → ``[(time, E⊥ RGB), …]``: those lights get time
+        samples on ``inputs:intensity`` and ``inputs:color``.
+    timing
+        ``timeCodesPerSecond`` / ``framesPerSecond`` of the source's root
+        layer: a sublayer with other rates is rescaled by USD, so the rig's
+        time samples must be authored at the same rates.
+    extension
+        Format of the layer, ``"usda"`` or ``"usdc"``.
+    """
+    parent = np.eye(3) if parent_to_world is None else np.asarray(parent_to_world, np.float64)
+    layer = _new_layer(dome_path, metadata, timing, extension)
+    dome = Sdf.Path(dome_path)
+    parent_path = dome.GetParentPath()
+    if variants and parent_path == Sdf.Path.absoluteRootPath:
+        raise BadInputError(f"rig variants need the dome {dome_path} under a parent prim to hold them")
+    parent_spec = (
+        layer.pseudoRoot
+        if parent_path == Sdf.Path.absoluteRootPath
+        else Sdf.CreatePrimInLayer(layer, parent_path)
+    )
+    if not variants:
+        _author_rig(parent_spec, dome, lights, parent, dome_mode, provenance, emission or {}, animation)
+    else:
+        _author_variants(parent_spec, dome, variants, default_variant, parent, dome_mode, emission or {})
+    return layer
+
+
+def _new_layer(dome_path: str, metadata, timing, extension: str) -> Sdf.Layer:
+    """An anonymous layer with the rig's documentation, metadata and the source's time rates."""
+    layer = Sdf.Layer.CreateAnonymous(f"rig.{extension}")
+    layer.documentation = f"DistantLight rig standing in for the dome <{dome_path}>, made by usdlightcut."
+    set_metadata(layer, metadata or {})
+    for key, value in (timing or {}).items():
+        layer.pseudoRoot.SetInfo(key, value)
+    return layer
+
+
+def _author_variants(parent_spec: Sdf.PrimSpec, dome: Sdf.Path, variants, default_variant: str | None,
+                     parent: np.ndarray, dome_mode: str, emission: Mapping) -> None:
+    """One rig per level of detail in :data:`LOD_VARIANT_SET`, and a :data:`DOME_VARIANT` with the dome alone."""
+    variant_set = Sdf.VariantSetSpec(parent_spec, LOD_VARIANT_SET)
+    for name, (variant_lights, variant_provenance) in variants.items():
+        variant = Sdf.VariantSpec(variant_set, name)
+        _author_rig(variant.primSpec, dome, variant_lights, parent, dome_mode, variant_provenance, emission, None)
+    Sdf.VariantSpec(variant_set, DOME_VARIANT)
+    parent_spec.variantSetNameList.prependedItems.append(LOD_VARIANT_SET)
+    parent_spec.variantSelections[LOD_VARIANT_SET] = default_variant or next(iter(variants))
