@@ -1,11 +1,17 @@
 """Luminance weights from the texture's colour space."""
 
+import json
+import subprocess
+import sys
+import textwrap
+
 import numpy as np
 import pytest
 from pxr import Sdf, Usd, UsdLux
 
 from usdlightcut import BadInputError, convert
-from usdlightcut.core.colour import luminance_weights, luminance_weights_from_chromaticities, resolve_color_space
+from usdlightcut.core.colour import (CHROMATICITIES, luminance_weights, luminance_weights_from_chromaticities,
+                                     normalised_primary_matrix, resolve_color_space)
 
 from conftest import make_dome_stage, reference_integral, write_rgb_exr
 
@@ -30,12 +36,83 @@ def stage_with(tmp_path, rgb, *, color_space=None, header=None, name="sky"):
     return path
 
 
-def test_colour_science_leaves_no_mocks_behind():
-    import sys
-    from unittest import mock
+@pytest.fixture(scope="module")
+def colour_science_matrices():
+    """
+    colour-science's RGB → XYZ matrices of the named spaces and of the
+    ACEScg chromaticities, computed in a subprocess: importing colour puts
+    stand-ins for the missing SciPy and Matplotlib into ``sys.modules`` and
+    changes numpy's print options, which the tests after this one must not see.
+    """
+    script = textwrap.dedent(f"""
+        import json, warnings
+        warnings.simplefilter("ignore")
+        import colour
+        names = {sorted(CHROMATICITIES)!r}
+        matrices = {{name: colour.RGB_COLOURSPACES[name].matrix_RGB_to_XYZ.tolist() for name in names}}
+        xy = {list(ACESCG_CHROMATICITIES)!r}
+        matrices["chromaticities"] = colour.normalised_primary_matrix([xy[0:2], xy[2:4], xy[4:6]], xy[6:8]).tolist()
+        print(json.dumps(matrices))
+    """)
+    process = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True)
+    return {name: np.array(matrix) for name, matrix in json.loads(process.stdout.splitlines()[-1]).items()}
 
-    luminance_weights("ACEScg")
-    assert not [name for name, module in sys.modules.items() if isinstance(module, mock.Mock)]
+
+class TestMatrices:
+    @pytest.mark.parametrize("name", sorted(CHROMATICITIES))
+    def test_primaries_map_to_their_chromaticities_and_rgb_one_to_the_white(self, name):
+        # The definition (SMPTE RP 177): each column is a primary's XYZ, and R = G = B = 1 is the white, Y = 1.
+        matrix = normalised_primary_matrix(CHROMATICITIES[name])
+        xy = np.reshape(CHROMATICITIES[name], (4, 2))
+        np.testing.assert_allclose((matrix[:2] / matrix.sum(axis=0)).T, xy[:3], atol=1e-14)
+        white = matrix @ np.ones(3)
+        np.testing.assert_allclose(white, [xy[3, 0] / xy[3, 1], 1.0, (1 - xy[3].sum()) / xy[3, 1]], rtol=1e-14)
+
+    @pytest.mark.parametrize("name", sorted(CHROMATICITIES))
+    def test_the_matrices_are_colour_sciences(self, name, colour_science_matrices):
+        # ACES2065-1's matrix in colour-science is the one SMPTE ST 2065-1 publishes, to 10 decimals.
+        np.testing.assert_allclose(normalised_primary_matrix(CHROMATICITIES[name]), colour_science_matrices[name],
+                                   rtol=0, atol=1e-10)
+
+    def test_chromaticities_give_colour_sciences_matrix(self, colour_science_matrices):
+        np.testing.assert_allclose(normalised_primary_matrix(ACESCG_CHROMATICITIES),
+                                   colour_science_matrices["chromaticities"], rtol=0, atol=1e-10)
+
+    @pytest.mark.parametrize("name, y_row", [
+        ("ITU-R BT.709", [0.2126, 0.7152, 0.0722]),  # Rec. ITU-R BT.709-6 item 3.3 (4 decimals)
+        ("ITU-R BT.2020", [0.2627, 0.6780, 0.0593]),  # Rec. ITU-R BT.2020-2 table 4 (4 decimals)
+        # AP1 → XYZ and AP0 → XYZ as the ACES reference code prints them (aces-dev,
+        # transforms/ctl/README-MATRIX.md; AP0's is SMPTE ST 2065-1's), 10 decimals.
+        ("ACEScg", [0.2722287168, 0.6740817658, 0.0536895174]),
+        ("ACES2065-1", [0.3439664498, 0.7281660966, -0.0721325464]),
+    ])
+    def test_the_y_rows_are_the_published_ones(self, name, y_row):
+        decimals = len(str(y_row[0]).split(".")[1])
+        np.testing.assert_allclose(normalised_primary_matrix(CHROMATICITIES[name])[1], y_row,
+                                   atol=0.5 * 10.0**-decimals + 1e-15)
+
+    def test_chromaticities_of_no_rgb_space_are_refused(self):
+        with pytest.raises(BadInputError, match="define no RGB space"):
+            normalised_primary_matrix((0.3, 0.3) * 4)  # three equal primaries
+        with pytest.raises(BadInputError, match="define no RGB space"):
+            normalised_primary_matrix((0.64, 0.0, 0.3, 0.6, 0.15, 0.06, 0.3127, 0.329))  # y = 0
+
+
+def test_a_conversion_of_an_acescg_exr_does_not_import_colour_science(tmp_path):
+    # Importing colour-science took 0.6–16 s for one 3×3 matrix: the texture step must not pay it.
+    path = stage_with(tmp_path, saturated_map(), header={"chromaticities": ACESCG_CHROMATICITIES})
+    script = textwrap.dedent(f"""
+        import sys
+        import usdlightcut
+        from pxr import Sdf
+        result = usdlightcut.convert({path!r}, n=2)
+        meta = dict(Sdf.Layer.OpenAsAnonymous(result.output_path).customLayerData)["usdlightcut"]
+        assert meta["colorSpace"] == "EXR chromaticities", meta["colorSpace"]
+        print(sorted(name for name in sys.modules if name == "colour" or name.startswith("colour.")))
+    """)
+    process = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert process.returncode == 0, process.stderr
+    assert process.stdout.strip().splitlines()[-1] == "[]"
 
 
 class TestWeights:
@@ -48,7 +125,7 @@ class TestWeights:
 
     def test_chromaticities_give_the_same_weights_as_the_name(self):
         np.testing.assert_allclose(luminance_weights_from_chromaticities(ACESCG_CHROMATICITIES),
-                                   luminance_weights("ACEScg"), atol=2e-4)
+                                   luminance_weights("ACEScg"), rtol=1e-14)
 
     def test_a_negative_weight_counts_by_its_magnitude_and_unknown_names_are_refused(self):
         # ACES2065-1: Y = 0.3439664 R + 0.7281661 G − 0.0721325 B (SMPTE ST 2065-1).
