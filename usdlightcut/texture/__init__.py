@@ -9,19 +9,32 @@ Texture loading
     float TIFF …).
 -   :func:`constant_texture`: the texture of a dome without a texture file.
 
-Only the channels needed are read: the header is read first and the
-channels are chosen by name. A file with other channels than those (and
-alpha) — render passes, depth — has only the chosen ones decoded (as
-float32, by OpenEXR itself), so a dozen passes cost what the RGB costs; a
-plain RGB(A) file is decoded whole, straight into one interleaved array that
-is used without a copy. From bytes (a texture inside a usdz package) the
-whole part is decoded.
+Only the channels needed are read: the headers are read first, deep parts
+refused ("reads flat images only"), and the layer chosen by name. A part
+with other channels than the layer's (and its alpha) — render passes, depth
+— has only the layer's decoded (as float32, by OpenEXR itself), so a dozen
+passes cost what the RGB costs; a plain RGB(A) file is decoded whole,
+straight into one interleaved array that is used without a copy. From bytes
+(a texture inside a usdz package) the whole file is decoded.
 
-Channel choice, in order: ``R``, ``G``, ``B``; a layer group with R, G, B
-(``diffuse.R`` …, the first by name); a luminance channel ``Y`` (or
-``layer.Y``), used for all three channels without being copied. Anything
-else is rejected, naming the channels found. In a multi-part file the first
-part with such channels is used.
+**Which layer** (:mod:`usdlightcut.texture.layers`). A layer is a group of
+channels of one part: ``R``, ``G``, ``B`` (``beauty.R`` … under a prefix),
+else luminance ``Y`` with the chroma ``RY``, ``BY`` there are; in a
+multi-part file a part's name names the layer of its unprefixed channels.
+The layer read is, in order: the one ``layer`` names (``--layer NAME``); the
+only one; the unprefixed channels of a single-part file (the image itself);
+the layer named ``beauty``, then ``rgba``, ``rgb``, ``combined`` (case
+aside). Two layers or more and none of these — passes such as ``albedo``
+and ``diffuse``, stereo views, parts ``left`` and ``right`` — is bad input
+that names them and ``--layer NAME``: each carries only some of the light.
+Anything without a layer is rejected, naming the channels found.
+:attr:`Texture.layer` and :attr:`Texture.part` say what was read.
+
+**Luminance/chroma** (:mod:`usdlightcut.texture.yca`): ``Y``, ``RY``,
+``BY`` (chroma at full resolution or subsampled 2 × 2) are decoded to RGB as
+OpenEXR's ``RgbaInputFile`` decodes them, with the RGB → Y weights of the
+header's chromaticities. Luminance alone is grey: ``Y`` stands for all three
+channels without being copied.
 
 The display window is the environment: a smaller (or offset) data window is
 placed in it, black around.
@@ -33,6 +46,10 @@ are counted (:attr:`Texture.bad_texels`) and, by ``bad_texels``:
 -   ``"clamp"``: +inf becomes the channel's largest finite value, NaN,
     −inf and negatives become 0;
 -   ``"error"``: the texture is refused.
+
+Repair writes into the decoded pixels, or into a copy of them when they are
+read-only (planes decoded into bytes) or broadcast; a clean file is not
+copied.
 """
 
 from __future__ import annotations
@@ -45,6 +62,7 @@ from usdlightcut.diagnostics import captured_stderr
 from usdlightcut.errors import BadInputError, require_file
 from usdlightcut.texture.exr import data_and_display_windows, decode_exr, envmap_hint, in_display_window, library_error
 from usdlightcut.texture.hygiene import BAD_KINDS, BAD_TEXEL_POLICIES, repair_bad_texels
+from usdlightcut.texture.layers import PREFERRED_LAYERS
 from usdlightcut.texture.oiio import read_with_openimageio
 
 __all__ = [
@@ -53,6 +71,7 @@ __all__ = [
     "constant_texture",
     "CONSTANT_TEXTURE_SIZE",
     "BAD_TEXEL_POLICIES",
+    "PREFERRED_LAYERS",
 ]
 
 #: Grid used for a dome without a texture: fine enough for N in the
@@ -68,7 +87,8 @@ class Texture:
     rgb
         ``(H, W, 3)`` float32 (or a float32 view), linear values.
     channels
-        The channel names that were read, e.g. ``"R,G,B"`` or ``"Y"``.
+        The channel names that were read, e.g. ``"R,G,B"``, ``"Y"`` or
+        ``"sky.Y,sky.RY,sky.BY"``.
     envmap
         The EXR header's ``envmap`` hint (``"latlong"``, ``"cube"``) or None.
     chromaticities
@@ -76,6 +96,12 @@ class Texture:
     bad_texels
         Texels with a NaN, +inf, −inf or negative channel (keys ``nan``,
         ``posinf``, ``neginf``, ``negative``), before repair.
+    layer
+        The layer read, as ``--layer`` names it (``"beauty"``, a part's
+        name, ``"main.beauty"``); None for the unprefixed channels of a
+        single-part file, and for a constant dome.
+    part
+        The index of the part read in a multi-part EXR; None otherwise.
     """
 
     rgb: np.ndarray
@@ -83,6 +109,8 @@ class Texture:
     envmap: str | None = None
     bad_texels: dict[str, int] = field(default_factory=lambda: dict.fromkeys(BAD_KINDS, 0))
     chromaticities: tuple[float, ...] | None = None
+    layer: str | None = None
+    part: int | None = None
 
     @property
     def repaired_texels(self) -> int:
@@ -100,7 +128,8 @@ def constant_texture() -> Texture:
     return Texture(rgb=rgb, channels="constant")
 
 
-def load_texture(source: str | bytes, name: str | None = None, *, bad_texels: str = "zero") -> Texture:
+def load_texture(source: str | bytes, name: str | None = None, *, bad_texels: str = "zero",
+                 layer: str | None = None) -> Texture:
     """
     Decode an OpenEXR environment map.
 
@@ -112,6 +141,10 @@ def load_texture(source: str | bytes, name: str | None = None, *, bad_texels: st
         How to name the file in messages; defaults to ``source`` if a path.
     bad_texels
         One of :data:`BAD_TEXEL_POLICIES`.
+    layer
+        The layer (or part) to read, by name (``--layer NAME``); by default
+        the one the rule of this module chooses. ``""`` is the unprefixed
+        channels.
 
     Returns
     -------
@@ -120,7 +153,8 @@ def load_texture(source: str | bytes, name: str | None = None, *, bad_texels: st
     Raises
     ------
     BadInputError
-        Missing, unreadable, corrupt, empty or channel-less files, and bad
+        Missing, unreadable, corrupt, empty, deep or channel-less files; no
+        such ``layer``, or several layers and none the whole image; bad
         texels under ``bad_texels="error"``.
     """
     if bad_texels not in BAD_TEXEL_POLICIES:
@@ -130,19 +164,19 @@ def load_texture(source: str | bytes, name: str | None = None, *, bad_texels: st
     if isinstance(source, str):
         require_file(source, "texture", name)
     if isinstance(source, str) and not source.lower().endswith(".exr"):
-        pixels, used, header = read_with_openimageio(source, name)
-        counts = repair_bad_texels(pixels, bad_texels, name)
-        rgb = np.broadcast_to(pixels, pixels.shape[:2] + (3,))
-        return Texture(rgb=rgb, channels=used, bad_texels=counts)
+        pixels, chosen = read_with_openimageio(source, name, layer)
+        pixels, counts = repair_bad_texels(pixels, bad_texels, name)
+        return Texture(rgb=np.broadcast_to(pixels, pixels.shape[:2] + (3,)), channels=chosen.description,
+                       bad_texels=counts, layer=chosen.name or None)
     messages: list[str] = []
     with captured_stderr(messages, descriptors=(1, 2)):
-        decoded = decode_exr(source, name)
+        decoded = decode_exr(source, name, layer)
     problem = library_error(messages)
     if problem is not None or decoded is None:
         raise BadInputError(
             f"EXR texture {name!r} is corrupt or truncated: {problem or 'no image data'}"
         )
-    pixels, used, header = decoded
+    pixels, header = decoded.pixels, decoded.header
     windows = data_and_display_windows(header)
     if windows is not None:
         pixels = in_display_window(pixels, *windows)
@@ -151,11 +185,12 @@ def load_texture(source: str | bytes, name: str | None = None, *, bad_texels: st
     if pixels.dtype != np.float32:
         # Half data read from bytes: one conversion, then fast float32 maths.
         pixels = pixels.astype(np.float32)
-    counts = repair_bad_texels(pixels, bad_texels, name)
+    pixels, counts = repair_bad_texels(pixels, bad_texels, name)
     # A luminance channel stands for all three without being copied.
     rgb = np.broadcast_to(pixels, pixels.shape[:2] + (3,))
     chromaticities = header.get("chromaticities")
     if chromaticities is not None:
         chromaticities = tuple(float(c) for c in np.asarray(chromaticities, np.float64).ravel())
-    return Texture(rgb=rgb, channels=used, envmap=envmap_hint(header), bad_texels=counts,
-                   chromaticities=chromaticities)
+    return Texture(rgb=rgb, channels=decoded.layer.description, envmap=envmap_hint(header), bad_texels=counts,
+                   chromaticities=chromaticities, layer=decoded.layer.name or None,
+                   part=decoded.layer.part if decoded.multipart else None)

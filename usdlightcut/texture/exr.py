@@ -1,18 +1,40 @@
 """
-OpenEXR decoding: the header first, then only the channels chosen by name
+OpenEXR decoding: the headers first (deep parts refused, the layer chosen by
+:mod:`usdlightcut.texture.layers`), then only the channels of that layer
 (see :mod:`usdlightcut.texture` for the rules).
+
+Only the OpenEXR binding's own errors become bad input
+(:data:`LIBRARY_ERRORS`, caught around its calls alone): an error in our
+code is a bug, and propagates as one.
 """
 
 from __future__ import annotations
 
+import contextlib
 import io
+from dataclasses import dataclass, field
+from typing import NoReturn
 
+import Imath  # shipped with the OpenEXR binding: the legacy API's pixel types
 import numpy as np
+import OpenEXR
 
 from usdlightcut.errors import BadInputError
+from usdlightcut.texture.layers import LUMINANCE_CHROMA, RGB, Layer, choose_layer
+from usdlightcut.texture.yca import decode_yca, defines_rgb_space
 
-__all__ = ["decode_exr", "select_channels", "no_channels", "library_error", "data_and_display_windows",
+__all__ = ["decode_exr", "DecodedExr", "LIBRARY_ERRORS", "library_error", "data_and_display_windows",
            "in_display_window", "envmap_hint"]
+
+#: What the OpenEXR binding raises on a file it cannot read: pybind11 turns
+#: OpenEXR's exceptions into RuntimeError (``std::runtime_error`` and Iex's
+#: exceptions), ValueError (``std::invalid_argument``, ``std::domain_error``)
+#: or TypeError; the legacy ``InputFile`` raises OSError. UnicodeDecodeError
+#: (a ValueError) is a header string that is not UTF-8.
+LIBRARY_ERRORS = (RuntimeError, ValueError, TypeError, OSError)
+
+#: OpenEXR's ``type`` attribute of a part holding deep data.
+DEEP_STORAGES = ("deepscanline", "deeptile")
 
 
 def library_error(lines: list[str]) -> str | None:
@@ -24,55 +46,182 @@ def library_error(lines: list[str]) -> str | None:
     return None
 
 
-def _open_exr(source: str | bytes, name: str, header_only: bool = False):
-    import OpenEXR
-
+@contextlib.contextmanager
+def _library_calls(name: str, doing: str):
+    """Errors the OpenEXR binding raises within become bad input "cannot ``doing`` EXR texture"."""
     try:
-        if isinstance(source, (bytes, bytearray, memoryview)):
-            return OpenEXR.File(io.BytesIO(source), header_only=header_only)
-        return OpenEXR.File(source, header_only=header_only)
-    except Exception as error:  # the binding raises RuntimeError or TypeError
+        yield
+    except UnicodeDecodeError:  # a damaged header: a name or string that is not UTF-8
+        raise BadInputError(f"cannot decode EXR texture {name!r}: its header is damaged") from None
+    except LIBRARY_ERRORS as error:
         detail = str(error).strip().splitlines()[0] if str(error).strip() else "unreadable"
-        raise BadInputError(f"cannot read EXR texture {name!r}: {detail}") from None
+        raise BadInputError(f"cannot {doing} EXR texture {name!r}: {detail}") from None
 
 
-def select_channels(names: list[str]) -> tuple[list[str], str] | None:
+def _open_exr(source: str | bytes, header_only: bool = False):
+    if isinstance(source, (bytes, bytearray, memoryview)):
+        return OpenEXR.File(io.BytesIO(source), header_only=header_only)
+    return OpenEXR.File(source, header_only=header_only)
+
+
+@dataclass
+class PartHeader:
+    """What the header of one part says: its name, storage, channels (with their subsampling)."""
+
+    index: int
+    name: str
+    storage: str
+    sampling: dict[str, tuple[int, int]]
+    header: dict = field(repr=False)
+
+    @property
+    def deep(self) -> bool:
+        return self.storage in DEEP_STORAGES
+
+
+@dataclass
+class DecodedExr:
     """
-    The channels to read among ``names``: three for RGB, one for luminance;
-    and how to describe them. None if there is nothing RGB-like.
-
-    Examples
-    --------
-    >>> select_channels(["A", "B", "G", "R", "Z"])
-    (['R', 'G', 'B'], 'R,G,B')
-    >>> select_channels(["diffuse.B", "diffuse.G", "diffuse.R", "N.x"])
-    (['diffuse.R', 'diffuse.G', 'diffuse.B'], 'diffuse.R,diffuse.G,diffuse.B')
-    >>> select_channels(["Y"]), select_channels(["Z"])
-    ((['Y'], 'Y'), None)
+    The pixels of the chosen layer, ``(H, W, 3)`` or ``(H, W, 1)`` for
+    luminance (data window only), and what was read.
     """
-    present = set(names)
-    prefixes = sorted({name[: -len(".R")] for name in names if name.endswith(".R")})
-    for prefix in [""] + [p + "." for p in prefixes]:
-        rgb = [prefix + c for c in "RGB"]
-        if present.issuperset(rgb):
-            return rgb, ",".join(rgb)
-    for name in sorted(names):
-        if name == "Y" or name.endswith(".Y"):
-            return [name], name
-    return None
+
+    pixels: np.ndarray
+    layer: Layer
+    header: dict
+    multipart: bool
 
 
-def _group_pixels(channels: dict, wanted: list[str]) -> np.ndarray:
-    """``(H, W, k)`` pixels of ``wanted`` from a decoded part's channel dict."""
-    if len(wanted) == 3:
+def _storage(header: dict) -> str:
+    value = header.get("type")
+    return "scanlineimage" if value is None else str(getattr(value, "name", value))
+
+
+def read_part_headers(source: str | bytes, name: str) -> list[PartHeader]:
+    """The headers of every part, without decoding pixels."""
+    with _library_calls(name, "read"):
+        with _open_exr(source, header_only=True) as exr:
+            parts = [(part.name(), dict(part.header),
+                      {c.name: (int(c.xSampling), int(c.ySampling)) for c in part.header.get("channels", [])})
+                     for part in exr.parts]
+    return [PartHeader(index, part_name, _storage(header), sampling, header)
+            for index, (part_name, header, sampling) in enumerate(parts)]
+
+
+def refuse_deep(name: str, part: PartHeader) -> NoReturn:
+    raise BadInputError(f"texture {name!r} is a deep EXR ({part.storage}): usdlightcut reads flat images only")
+
+
+def _check_sampling(name: str, layer: Layer, part: PartHeader) -> None:
+    """Only chroma may be subsampled, and only as OpenEXR writes it (1 or 2 each way)."""
+    for channel in layer.channels:
+        sampling = part.sampling.get(channel, (1, 1))
+        chroma = layer.kind == LUMINANCE_CHROMA and channel != layer.channels[0]
+        if sampling != (1, 1) and not (chroma and set(sampling) <= {1, 2}):
+            raise BadInputError(
+                f"texture {name!r}: channel {channel!r} is subsampled {sampling[0]}×{sampling[1]}; "
+                "usdlightcut reads full-resolution channels (and chroma RY, BY subsampled 2×2)"
+            )
+
+
+def _group_pixels(planes: dict[str, np.ndarray], wanted: list[str]) -> np.ndarray:
+    """
+    ``(H, W, k)`` pixels of ``wanted`` (all full resolution) from a decoded
+    part's pixels, by the binding's names (``RGB``, ``RGBA``, ``beauty`` for
+    a layer's R, G, B(, A) interleaved; else one name a channel).
+    """
+    if len(wanted) == 3 and wanted[0].endswith("R"):
         prefix = wanted[0][:-1].rstrip(".")
-        group = channels.get(prefix or "RGB") if prefix else channels.get("RGB", channels.get("RGBA"))
-        if group is not None and group.pixels.ndim == 3:
-            return group.pixels[..., :3]
-    if len(wanted) == 1 and wanted[0] in channels:
-        return channels[wanted[0]].pixels[..., None]
-    planes = [channels[name].pixels for name in wanted]
+        group = planes.get(prefix) if prefix else planes.get("RGB", planes.get("RGBA"))
+        if group is not None and group.ndim == 3 and group.shape[-1] >= 3:
+            return group[..., :3]
+    if len(wanted) == 1:
+        return planes[wanted[0]][..., None]
+    return np.stack([planes[name] for name in wanted], axis=-1)
+
+
+def _read_channels(path: str, name: str, wanted: list[str], header: dict) -> np.ndarray:
+    """Decode only ``wanted`` from a file's first part, as float32 planes, stacked (read-only views)."""
+    (x0, y0), (x1, y1) = (tuple(map(int, w)) for w in header["dataWindow"])
+    width, height = x1 - x0 + 1, y1 - y0 + 1
+    with _library_calls(name, "decode"):
+        reader = OpenEXR.InputFile(path)
+        try:
+            data = reader.channels(wanted, Imath.PixelType(Imath.PixelType.FLOAT))
+        finally:
+            reader.close()
+    if width <= 0 or height <= 0:
+        return np.zeros((max(height, 0), max(width, 0), len(wanted)), np.float32)
+    planes = [np.frombuffer(plane, dtype=np.float32).reshape(height, width) for plane in data]
+    if len(planes) == 1:
+        return planes[0][..., None]
     return np.stack(planes, axis=-1)
+
+
+def _luminance_chroma_to_rgb(name: str, layer: Layer, part: PartHeader, planes: list[np.ndarray]) -> np.ndarray:
+    """RGB of a luminance/chroma layer's planes (Y, then RY and/or BY at their own size)."""
+    chromaticities = part.header.get("chromaticities")
+    if not defines_rgb_space(chromaticities):
+        raise BadInputError(f"texture {name!r}: its chromaticities {chromaticities} define no RGB space "
+                            "to decode its luminance and chroma in")
+    chroma = dict(zip(layer.channels[1:], planes[1:]))
+    suffix = layer.prefix + "." if layer.prefix else ""
+    ry, by = chroma.get(suffix + "RY"), chroma.get(suffix + "BY")
+    return decode_yca(planes[0], ry, by, chromaticities,
+                      part.sampling.get(suffix + "RY", (1, 1)), part.sampling.get(suffix + "BY", (1, 1)))
+
+
+def _decoded_part(source: str | bytes, name: str, layer: Layer, part: PartHeader) -> dict[str, np.ndarray] | None:
+    """
+    The whole part decoded: its pixels by the binding's names, or None if
+    the file gave less than its header promised (truncated: OpenEXR says why
+    on stderr, and returns what it could read).
+    """
+    with _library_calls(name, "decode"):
+        with _open_exr(source) as exr:  # closing it empties its channel dicts, not the arrays
+            parts = exr.parts
+            decoded = ({key: channel.pixels for key, channel in parts[part.index].channels.items()}
+                       if part.index < len(parts) else {})
+    interleaved = layer.prefix or ("RGB" if "RGB" in decoded else "RGBA")  # the binding's name of R, G, B(, A)
+    complete = (layer.kind == RGB and interleaved in decoded) or all(c in decoded for c in layer.channels)
+    return decoded if complete else None
+
+
+def _decode_layer(source: str | bytes, name: str, layer: Layer, part: PartHeader) -> np.ndarray | None:
+    """The pixels of ``layer``: only its channels when others are beside them, else the whole part."""
+    full_resolution = all(part.sampling.get(c, (1, 1)) == (1, 1) for c in layer.channels)
+    alpha = (layer.prefix + "." if layer.prefix else "") + "A"
+    extra = set(part.sampling) - set(layer.channels) - {alpha}
+    if isinstance(source, str) and part.index == 0 and extra and full_resolution and hasattr(OpenEXR, "InputFile"):
+        pixels = _read_channels(source, name, list(layer.channels), part.header)
+    else:
+        decoded = _decoded_part(source, name, layer, part)
+        if decoded is None:
+            return None
+        if not full_resolution:  # subsampled chroma: the planes at their own sizes
+            return _luminance_chroma_to_rgb(name, layer, part, [decoded[c] for c in layer.channels])
+        pixels = _group_pixels(decoded, list(layer.channels))
+    if layer.kind == LUMINANCE_CHROMA:
+        return _luminance_chroma_to_rgb(name, layer, part, [pixels[..., k] for k in range(pixels.shape[-1])])
+    return pixels
+
+
+def decode_exr(source: str | bytes, name: str, layer: str | None = None) -> DecodedExr | None:
+    """The pixels of the chosen layer of an EXR (path or bytes), or None if it has no image data."""
+    parts = read_part_headers(source, name)
+    if not parts or not any(part.sampling for part in parts):
+        return None
+    if all(part.deep for part in parts):
+        refuse_deep(name, parts[0])
+    chosen = choose_layer([(part.name, sorted(part.sampling)) for part in parts], name, layer)
+    part = parts[chosen.part]
+    if part.deep:
+        refuse_deep(name, part)
+    _check_sampling(name, chosen, part)
+    pixels = _decode_layer(source, name, chosen, part)
+    if pixels is None:
+        return None
+    return DecodedExr(pixels, chosen, part.header, multipart=len(parts) > 1)
 
 
 def data_and_display_windows(header: dict):
@@ -114,80 +263,3 @@ def envmap_hint(header: dict) -> str | None:
     if "cube" in text:
         return "cube"
     return text
-
-
-def decode_exr(source: str | bytes, name: str):
-    """(pixels, channel description, header) of the first RGB-like part, or None if empty."""
-    import OpenEXR
-
-    if isinstance(source, str):
-        with _open_exr(source, name, header_only=True) as exr:
-            try:
-                parts = [(_flat_names(part), dict(part.header)) for part in exr.parts]
-            except UnicodeDecodeError:  # a damaged header: a name or string that is not UTF-8
-                raise BadInputError(f"cannot decode EXR texture {name!r}: its header is damaged") from None
-        if not parts or not any(names for names, _ in parts):
-            return None
-        for index, (names, header) in enumerate(parts):
-            chosen = select_channels(names)
-            if chosen is None:
-                continue
-            wanted, used = chosen
-            # Other channels than these (and alpha), e.g. render passes: decode
-            # only ours. Otherwise the whole part, straight into one array.
-            extra = set(names) - set(wanted) - {"A", wanted[0][:-1] + "A"}
-            if index == 0 and extra and hasattr(OpenEXR, "InputFile"):
-                return _read_channels(source, name, wanted, header), used, header
-            break
-        else:
-            no_channels(name, [n for names, _ in parts for n in names])
-    with _open_exr(source, name) as exr:
-        try:
-            all_names: list[str] = []
-            for part in exr.parts:
-                names = _flat_names(part)
-                all_names.extend(names)
-                chosen = select_channels(names)
-                if chosen is not None:
-                    wanted, used = chosen
-                    return _group_pixels(part.channels, wanted), used, dict(part.header)
-        except Exception as error:
-            raise BadInputError(f"cannot decode EXR texture {name!r}: {error}") from None
-    if not all_names:
-        return None
-    no_channels(name, all_names)
-
-
-def _flat_names(part) -> list[str]:
-    """Channel names of a part from its header (groups such as ``RGB`` expanded)."""
-    names = sorted(channel.name for channel in part.header.get("channels", []))
-    return names or sorted(part.channels)
-
-
-def no_channels(name: str, names: list[str]):
-    raise BadInputError(
-        f"texture {name!r} has no RGB or Y channels (found: {', '.join(sorted(names)) or 'none'})"
-    )
-
-
-def _read_channels(path: str, name: str, wanted: list[str], header: dict) -> np.ndarray:
-    """Decode only ``wanted`` from a single-part file, as float32 planes, stacked."""
-    import OpenEXR
-    import Imath  # noqa: F401 - shipped with the OpenEXR binding; pixel types
-
-    (x0, y0), (x1, y1) = (tuple(map(int, w)) for w in header["dataWindow"])
-    width, height = x1 - x0 + 1, y1 - y0 + 1
-    try:
-        reader = OpenEXR.InputFile(path)
-        try:
-            data = reader.channels(wanted, Imath.PixelType(Imath.PixelType.FLOAT))
-        finally:
-            reader.close()
-    except Exception as error:
-        raise BadInputError(f"cannot decode EXR texture {name!r}: {str(error).strip() or 'unreadable'}") from None
-    if width <= 0 or height <= 0:
-        return np.zeros((max(height, 0), max(width, 0), len(wanted)), np.float32)
-    planes = [np.frombuffer(plane, dtype=np.float32).reshape(height, width) for plane in data]
-    if len(planes) == 1:
-        return planes[0][..., None]
-    return np.stack(planes, axis=-1)

@@ -18,10 +18,27 @@ BAD_TEXEL_POLICIES = ("zero", "clamp", "error")
 BAD_KINDS = ("nan", "posinf", "neginf", "negative")
 
 
-def repair_bad_texels(pixels: np.ndarray, policy: str, name: str) -> dict[str, int]:
+def _repairable(pixels: np.ndarray) -> np.ndarray:
     """
-    Count bad texels and repair them in place by ``policy``, a block of rows
-    at a time (no full-size temporaries).
+    ``pixels``, or a copy where they cannot be written in place: a read-only
+    view (planes decoded into bytes, ``np.frombuffer``) or a broadcast (one
+    value standing for several texels or channels, ``np.broadcast_to``).
+    """
+    broadcast = any(stride == 0 and size > 1 for stride, size in zip(pixels.strides, pixels.shape))
+    return pixels if pixels.flags.writeable and not broadcast else np.array(pixels)
+
+
+def repair_bad_texels(pixels: np.ndarray, policy: str, name: str) -> tuple[np.ndarray, dict[str, int]]:
+    """
+    Count bad texels and repair them by ``policy``, a block of rows at a time
+    (no full-size temporaries).
+
+    Returns
+    -------
+    pixels, counts
+        The repaired pixels — ``pixels`` themselves, repaired in place, or a
+        copy if they are read-only or broadcast; untouched (not copied) if
+        there is nothing to repair — and the counts per kind.
     """
     height, width = pixels.shape[:2]
     step = max(1, (1 << 20) // max(width, 1))
@@ -41,10 +58,11 @@ def repair_bad_texels(pixels: np.ndarray, policy: str, name: str) -> dict[str, i
         counts["any"] += int((nan | posinf | negative).any(axis=-1).sum())
         blocks.append((start, nan, posinf, negative))
     if not counts["any"]:
-        return counts
+        return pixels, counts
     if policy == "error":
         found = ", ".join(f"{counts[k]} {k}" for k in BAD_KINDS if counts[k])
         raise BadInputError(f"texture {name!r} has bad texels ({found}); see --bad-texels")
+    pixels = _repairable(pixels)
     if policy == "clamp" and counts["posinf"]:
         finite_max = np.zeros(pixels.shape[-1], np.float32)
         for start in range(0, height, step):
@@ -58,4 +76,4 @@ def repair_bad_texels(pixels: np.ndarray, policy: str, name: str) -> dict[str, i
             block[posinf] = np.broadcast_to(finite_max, block.shape)[posinf]
         else:
             block[posinf] = 0.0
-    return counts
+    return pixels, counts

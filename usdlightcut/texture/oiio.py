@@ -10,13 +10,26 @@ import os
 import numpy as np
 
 from usdlightcut.errors import BadInputError
-from usdlightcut.texture.exr import no_channels, select_channels
+from usdlightcut.texture.layers import LUMINANCE, LUMINANCE_CHROMA, RGB, Layer, choose_layer, layers_of
+from usdlightcut.texture.yca import decode_yca
 
 __all__ = ["read_with_openimageio"]
 
 
-def read_with_openimageio(path: str, name: str):
-    """(pixels, channel description, header) of a non-EXR image, via OpenImageIO."""
+def _unnamed_layer(name: str, names: list[str]) -> Layer:
+    """Channels with other names than R, G, B, Y: the first three are RGB, a single one luminance."""
+    if len(names) >= 3:
+        return Layer(0, "", "", "", RGB, tuple(names[:3]))
+    if len(names) == 1:
+        return Layer(0, "", "", "", LUMINANCE, tuple(names))
+    return choose_layer([("", names)], name)  # refused, naming the channels
+
+
+def read_with_openimageio(path: str, name: str, layer: str | None = None) -> tuple[np.ndarray, Layer]:
+    """
+    The pixels of a non-EXR image via OpenImageIO, ``(H, W, 3)`` or
+    ``(H, W, 1)`` for luminance, and the layer read (chosen as in an EXR).
+    """
     try:
         import OpenImageIO as oiio
     except ImportError:
@@ -43,15 +56,16 @@ def read_with_openimageio(path: str, name: str):
     if pixels is None or problem:
         raise BadInputError(f"cannot decode texture {name!r}: {problem.strip() or 'unreadable'}")
     pixels = np.asarray(pixels, np.float32).reshape(spec.height, spec.width, spec.nchannels)
-    chosen = select_channels(names)
-    if chosen is None:
-        if spec.nchannels >= 3:  # unnamed channels: the first three are RGB
-            chosen = (names[:3], ",".join(names[:3]))
-        elif spec.nchannels == 1:
-            chosen = (names[:1], names[0] if names else "Y")
-        else:
-            no_channels(name, names)
-    wanted, used = chosen
-    indices = [names.index(n) for n in wanted]
-    pixels = pixels[..., indices] if indices != list(range(len(indices))) else pixels[..., : len(indices)]
-    return pixels, used, {}
+    if layer is None and not layers_of([("", names)]):
+        chosen = _unnamed_layer(name, names)
+    else:
+        chosen = choose_layer([("", names)], name, layer)
+    indices = [names.index(n) for n in chosen.channels]
+    if chosen.kind == LUMINANCE_CHROMA:  # full resolution: the formats OpenImageIO reads here do not subsample
+        chroma = dict(zip(chosen.channels[1:], indices[1:]))
+        ry, by = (pixels[..., chroma[c]] if c in chroma else None
+                  for c in (chosen.channels[0][:-1] + "RY", chosen.channels[0][:-1] + "BY"))
+        return decode_yca(pixels[..., indices[0]], ry, by, None), chosen
+    if indices == list(range(len(indices))):
+        return pixels[..., : len(indices)], chosen
+    return pixels[..., indices], chosen
