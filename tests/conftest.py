@@ -127,6 +127,38 @@ def hot_texel_stage(tmp_path):
     return make_dome_stage(tmp_path, "./hot.exr"), rgb, (21, 5)
 
 
+@pytest.fixture
+def pyblish_publish():
+    """
+    ``collect(stage, options=None)``: Pyblish with one collector making an
+    instance of family ``usdlightcut`` for ``stage`` (with ``lightcutOptions``);
+    returns ``(pyblish, usdlightcut.pipeline.pyblish_plugins)``. Every plug-in
+    is deregistered afterwards.
+    """
+    pytest.importorskip("pyblish")
+    import pyblish.api
+    import pyblish.util  # noqa: F401 - publish() is used through the module
+
+    from usdlightcut.pipeline import pyblish_plugins
+
+    def collect(stage, options=None):
+        class CollectStage(pyblish.api.ContextPlugin):
+            order = pyblish.api.CollectorOrder
+
+            def process(self, context):
+                instance = context.create_instance(os.path.basename(os.path.dirname(stage)), family="usdlightcut")
+                instance.data["stagePath"] = stage
+                if options is not None:
+                    instance.data["lightcutOptions"] = dict(options)
+
+        pyblish.api.deregister_all_plugins()
+        pyblish.api.register_plugin(CollectStage)
+        return pyblish, pyblish_plugins
+
+    yield collect
+    pyblish.api.deregister_all_plugins()
+
+
 # --- Test profiles ---
 # `python -m pytest` (CI) runs every test but the `slow` ones, and the
 # property tests with a small number of examples; `python -m pytest -m slow`

@@ -10,7 +10,7 @@ or from its own room)::
     evaluation     the error of a rig (USD-free)
     budget         how many lights, which dome mode (USD-free)
     environment, options
-    outputs        every file a conversion writes
+    outputs, conversion   every file a conversion writes; what it did
     convert        the orchestration
     pipeline       provenance, check, publish, validation, diff, pyblish
     render         the Mitsuba render check
@@ -38,7 +38,7 @@ RANKS = {
     "evaluation": 3,
     "budget": 4,
     **dict.fromkeys(("environment", "options"), 5),
-    "outputs": 6,
+    **dict.fromkeys(("outputs", "conversion"), 6),
     "convert": 7,
     "pipeline": 8,
     "render": 9,

@@ -11,7 +11,7 @@ import sys
 
 import numpy as np
 import pytest
-from pxr import Usd, UsdLux
+from pxr import Gf, Sdf, Usd, UsdGeom, UsdLux
 
 from conftest import make_dome_stage, write_exr, write_rgb_exr
 
@@ -26,6 +26,9 @@ def snapshot(folder):
     for root, _, names in os.walk(folder):
         for name in names:
             path = os.path.join(root, name)
+            if not os.path.isfile(path):  # a FIFO of the corpus: reading it would wait for ever
+                found[os.path.relpath(path, folder)] = "not a regular file"
+                continue
             found[os.path.relpath(path, folder)] = hashlib.sha256(open(path, "rb").read()).hexdigest()
     return found
 
@@ -118,7 +121,7 @@ def case_zero_intensity(folder):
 
 def case_output_directory_unwritable(folder):
     write_rgb_exr(os.path.join(folder, "sky.exr"), good_map())
-    return [make_dome_stage(folder, "./sky.exr"), "-o", "/sys/rig.usda"], "cannot write to '/sys'"
+    return [make_dome_stage(folder, "./sky.exr"), "-o", "/sys/rig.usda"], "cannot write '/sys/rig.usda'"
 
 
 def case_output_under_a_file(folder):
@@ -157,6 +160,101 @@ def case_no_dome(folder):
 
 def case_two_domes(folder):
     return [make_dome_stage(folder, extra_domes=["/World/Fill"])], "2 domes"
+
+
+def _edited(path, change):
+    stage = Usd.Stage.Open(path)
+    change(stage, stage.GetPrimAtPath("/World/Sky"))
+    stage.Save()
+    return path
+
+
+# --- Issue 16's classes (the tests named after each are in test_reliability*.py) ---
+
+def case_animated_texture_without_time(folder):
+    for name in ("a", "b"):
+        write_rgb_exr(os.path.join(folder, f"{name}.exr"), good_map())
+    path = _edited(make_dome_stage(folder), lambda stage, dome: [
+        UsdLux.DomeLight(dome).CreateTextureFileAttr().Set(Sdf.AssetPath(f"./{name}.exr"), time)
+        for name, time in (("a", 1.0), ("b", 2.0))])
+    return [path], "--time"
+
+
+def case_light_below_a_float(folder):
+    write_rgb_exr(os.path.join(folder, "sky.exr"), good_map())
+    return [make_dome_stage(folder, "./sky.exr", exposure=-200.0)], "below a float"
+
+
+def case_dome_inside_an_instance(folder):
+    write_rgb_exr(os.path.join(folder, "sky.exr"), good_map())
+    make_dome_stage(folder, "./sky.exr", name="asset.usda")
+    path = os.path.join(folder, "shot.usda")
+    stage = Usd.Stage.CreateNew(path)
+    prim = stage.DefinePrim("/Asset")
+    prim.GetReferences().AddReference("./asset.usda", "/World")
+    prim.SetInstanceable(True)
+    stage.Save()
+    return [path, "--dome", "/Asset/Sky"], "instance"
+
+
+def case_nan_colour_temperature(folder):
+    write_rgb_exr(os.path.join(folder, "sky.exr"), good_map())
+    path = _edited(make_dome_stage(folder, "./sky.exr"), lambda stage, dome: (
+        UsdLux.LightAPI(dome).CreateEnableColorTemperatureAttr(True),
+        UsdLux.LightAPI(dome).CreateColorTemperatureAttr(float("nan"))))
+    return [path], "colorTemperature"
+
+
+def case_nan_in_a_parents_matrix(folder):
+    write_rgb_exr(os.path.join(folder, "sky.exr"), good_map())
+    matrix = Gf.Matrix4d(1.0)
+    matrix.SetRow(1, Gf.Vec4d(0.0, float("inf"), 0.0, 0.0))
+    path = _edited(make_dome_stage(folder, "./sky.exr"), lambda stage, dome: UsdGeom.Xformable(
+        stage.GetPrimAtPath("/World")).AddTransformOp().Set(matrix))
+    return [path], "not finite"
+
+
+def case_texture_is_a_fifo(folder):
+    os.mkfifo(os.path.join(folder, "sky.exr"))
+    return [make_dome_stage(folder, "./sky.exr")], "not a regular file"
+
+
+def case_light_count_beyond_an_int(folder):
+    write_rgb_exr(os.path.join(folder, "sky.exr"), good_map())
+    return [make_dome_stage(folder, "./sky.exr"), "-n", "4294967296"], "at most"
+
+
+def case_missing_sublayer_hides_the_dome(folder):
+    path = os.path.join(folder, "shot.usda")
+    stage = Usd.Stage.CreateNew(path)
+    stage.GetRootLayer().subLayerPaths.append("./lighting.usda")
+    stage.Save()
+    return [path], "lighting.usda"
+
+
+def case_a_thousand_domes(folder):
+    return [make_dome_stage(folder, extra_domes=[f"/World/D{i}" for i in range(999)])], "and 995 more"
+
+
+def case_ambiguous_exr_layers(folder):
+    write_exr(os.path.join(folder, "sky.exr"), {f"{layer}.{c}": good_map()[..., 0] for layer in ("albedo", "diffuse")
+                                                for c in "RGB"})
+    return [make_dome_stage(folder, "./sky.exr")], "--layer"
+
+
+def case_deep_exr(folder):
+    import OpenEXR
+
+    path = os.path.join(folder, "sky.exr")
+    depth = np.empty((4, 8), dtype=object)  # one depth sample per pixel
+    for index in np.ndindex(depth.shape):
+        depth[index] = np.array([1.0], np.float32)
+    header = {"type": OpenEXR.deepscanline, "compression": OpenEXR.ZIPS_COMPRESSION}
+    try:
+        OpenEXR.File(header, {"Z": OpenEXR.Channel(depth)}).write(path)
+    except Exception:  # an older binding that cannot write deep data
+        pytest.skip("this OpenEXR binding cannot write deep files")
+    return [make_dome_stage(folder, "./sky.exr")], "deep EXR"
 
 
 def sys_is_writable() -> bool:

@@ -283,6 +283,6 @@ class TestNoPartialFiles:
         out.write_text("#usda 1.0\n(\n    customLayerData = {\n        dictionary usdlightcut = {\n        }\n    }\n)\n")
         before = out.read_text()
         monkeypatch.setattr(files.os, "replace", explode)
-        assert main([sky_stage, "-o", str(out), "-q"]) == 1
+        assert main([sky_stage, "-o", str(out), "-q"]) == 2  # a failing write is bad input (#16, class 12)
         assert out.read_text() == before
         assert [name for name in os.listdir(tmp_path) if ".tmp" in name] == []

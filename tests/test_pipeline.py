@@ -267,24 +267,9 @@ class TestPublish:
 
 class TestPyblish:
     @pytest.fixture
-    def pyblish_context(self, courtyard):
-        pytest.importorskip("pyblish")
-        import pyblish.api
-        import pyblish.util
-
-        from usdlightcut.pipeline import pyblish_plugins
-
-        class Collect(pyblish.api.ContextPlugin):
-            order = pyblish.api.CollectorOrder
-
-            def process(self, context):
-                instance = context.create_instance("courtyard", family="usdlightcut")
-                instance.data["stagePath"] = courtyard
-
-        pyblish.api.deregister_all_plugins()
-        pyblish.api.register_plugin(Collect)
-        yield pyblish, pyblish_plugins, courtyard
-        pyblish.api.deregister_all_plugins()
+    def pyblish_context(self, courtyard, pyblish_publish):
+        pyblish, plugins = pyblish_publish(courtyard)
+        return pyblish, plugins, courtyard
 
     @staticmethod
     def errors(context):
@@ -300,6 +285,23 @@ class TestPyblish:
         assert "stale" in str(error) and "no rig" in str(error)
         plugins.RegenerateLightcutRig().process(context, plugins.ValidateLightcutRig)
         assert self.errors(pyblish.util.publish()) == []
+
+    @pytest.mark.parametrize("options", [{"profile": "blender"}, {"tolerance": "1%"}])
+    def test_class_19_the_validator_reads_the_profile_and_tolerance_of_the_publish(self, pyblish_context, options):
+        # Issue 16, class 19: a rig that `check` calls stale for these options fails validation too.
+        pyblish, plugins, stage = pyblish_context
+        assert not check_rig(stage, **options).up_to_date
+
+        class Options(pyblish.api.InstancePlugin):
+            order = pyblish.api.CollectorOrder + 0.1
+
+            def process(self, instance):
+                instance.data["lightcutOptions"] = dict(options)
+
+        pyblish.api.register_plugin(Options)
+        pyblish.api.register_plugin(plugins.ValidateLightcutRig)
+        (error,) = self.errors(pyblish.util.publish())
+        assert "stale" in str(error)
 
     def test_extractor_writes_when_needed_only(self, pyblish_context):
         pyblish, plugins, stage = pyblish_context

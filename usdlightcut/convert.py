@@ -11,7 +11,7 @@ and the files are written by :mod:`usdlightcut.outputs`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import partial
 from time import perf_counter
 
@@ -23,13 +23,14 @@ from usdlightcut.core.animation import emission_animation
 from usdlightcut.core.cut import CutResult, cut_environment, energy_table
 from usdlightcut.core.geometry import world_up
 from usdlightcut.core.methods import method_named
-from usdlightcut.core.rig import DistantLight
+from usdlightcut.conversion import Conversion
+from usdlightcut.core.sampling import SummedAreaTable
 from usdlightcut.environment import Environment, load_environment
 from usdlightcut.errors import BadInputError
 from usdlightcut.options import ConvertOptions
 from usdlightcut.outputs import RigRecord, check_outputs, write_outputs
 from usdlightcut.progress import Progress
-from usdlightcut.usd.layer import rig_scope_path
+from usdlightcut.usd.layer import rig_scope_path, source_stage_metadata
 from usdlightcut.usd.scene import SceneEffects, analyse_scene
 from usdlightcut.usd.dome import DomeSource, read_dome
 from usdlightcut.usd.stage import local_active_opinion, local_opinions, open_stage
@@ -42,62 +43,6 @@ FLOAT32_MAX = float(np.finfo(np.float32).max)
 
 #: The dome inputs each dome mode overrides in the rig layer.
 OVERRIDDEN = {"replace": ("inputs:diffuse", "inputs:specular"), "hybrid": ("inputs:diffuse",)}
-
-
-@dataclass
-class Conversion:
-    """What :func:`convert` did."""
-
-    stage_path: str
-    dome_path: str
-    texture_asset: str
-    texture_size: tuple[int, int]
-    layout: str
-    layout_reason: str
-    texture_channels: str
-    bad_texels: dict[str, int]
-    bad_texel_policy: str
-    n: int
-    method: str
-    result: CutResult
-    output_path: str
-    wrapper_path: str | None
-    timings: dict[str, float]
-    warnings: list[str] = field(default_factory=list)
-    extra_outputs: list[str] = field(default_factory=list)
-    scene: SceneEffects | None = None  #: what the stage's surfaces ask of the dome's light
-    plan: Plan | None = None  #: dome mode, effects the lights carry
-    budget: dict | None = None  #: ``-n auto``: tolerance, steps tried, the chosen rig's errors
-
-    @property
-    def lights(self) -> list[DistantLight]:
-        return self.result.lights
-
-    def report(self) -> dict:
-        """A JSON-ready summary (timings in seconds)."""
-        plan = self.plan
-        return {
-            "stage": self.stage_path, "dome": self.dome_path, "texture": self.texture_asset,
-            "textureSize": list(self.texture_size), "layout": self.layout, "layoutReason": self.layout_reason,
-            "textureChannels": self.texture_channels, "badTexels": dict(self.bad_texels),
-            "badTexelPolicy": self.bad_texel_policy, "n": self.n, "method": self.method,
-            "regions": len(self.result.regions), "lights": len(self.lights),
-            "energyCaptured": self.result.energy_captured, "output": self.output_path,
-            "wrapper": self.wrapper_path, "otherOutputs": list(self.extra_outputs),
-            "timings": {key: round(value, 6) for key, value in self.timings.items()},
-            "warnings": list(self.warnings),
-            "scene": None if self.scene is None else {
-                "effects": self.scene.effects(), "surfaces": len(self.scene.surfaces),
-                "cameras": list(self.scene.cameras),
-            },
-            "domeMode": None if plan is None else plan.dome_mode,
-            "plan": None if plan is None else {
-                "domeMode": plan.dome_mode, "reason": plan.reason, "simulated": list(plan.effects),
-                "glossyRoughness": list(plan.glossy_roughness), "lightsCarry": list(plan.lights_carry),
-                "domeCarries": list(plan.dome_carries),
-            },
-            "budget": self.budget,
-        }
 
 
 @dataclass
@@ -144,6 +89,53 @@ def _read_scene(stage_path: str, options: ConvertOptions, progress: Progress) ->
     return _Scene(stage, dome, scene, plan, warnings)
 
 
+def _environment(dome: DomeSource, options: ConvertOptions, warnings: list[str], timings: dict,
+                 progress: Progress) -> tuple[Environment, SummedAreaTable]:
+    """The dome's texture as latlong and its energy table; a dome that emits nothing refused."""
+    environment = load_environment(dome, bad_texels=options.bad_texels, colorspace=options.colorspace,
+                                   layer=options.layer, progress=progress)
+    timings.update(environment.timings)
+    warnings.extend(_bad_texel_warning(environment.texture.bad_texels, options.bad_texels))
+    start = perf_counter()
+    table = energy_table(environment.texture.rgb, dome.radiance_scale, environment.color_space[1])
+    timings["energy table"] = perf_counter() - start
+    if not table.total > 0:
+        raise BadInputError(
+            f"{dome.path} emits no light: its texture is black (or all bad texels) "
+            "or its intensity·2^exposure·color is 0"
+        )
+    return environment, table
+
+
+def _bad_texel_warning(counts: dict, policy: str) -> list[str]:
+    """What became of the texture's NaN, infinite and negative texels, in words, if it had any."""
+    if not counts.get("any"):
+        return []
+    kinds = ", ".join(f"{counts[kind]} {kind}" for kind in ("nan", "posinf", "neginf", "negative") if counts.get(kind))
+    rule = "set to 0" if policy == "zero" else "clamped (+inf to the largest finite value, the rest to 0)"
+    return [f"{counts['any']} bad texel(s) ({kinds}) {rule}; see --bad-texels"]
+
+
+def _selected_level(levels: dict[int, CutResult], n: int, budget: dict | None,
+                    warnings: list[str]) -> tuple[int, CutResult]:
+    """
+    The ``--variants`` level the layer selects (the levels are exactly those
+    listed): N if listed; else, with ``-n auto``, the smallest listed at or
+    above the budget's N (or the largest), with ``-n N`` the first listed.
+    """
+    if n in levels:
+        return n, levels[n]
+    if budget is None:
+        selected = next(iter(levels))
+        warnings.append(f"--variants: -n {n} is not a listed level; the first, n{selected}, is selected")
+        return selected, levels[selected]
+    above = [count for count in levels if count >= n]
+    selected = min(above) if above else max(levels)
+    why = "the smallest listed at or above" if above else "the largest listed, below"
+    warnings.append(f"--variants: level n{selected} is selected, {why} the budget's N={n}")
+    return selected, levels[selected]
+
+
 def _missed_tolerance(budget: dict, plan: Plan) -> str:
     """The warning when no N up to ``--max-n`` meets the tolerance."""
     worst = ", ".join(f"{effect} {100 * error:.3g}%" for effect, error in budget["errors"].items())
@@ -155,18 +147,21 @@ def _missed_tolerance(budget: dict, plan: Plan) -> str:
 
 
 def _checked_light(result: CutResult, dome: DomeSource) -> None:
-    """Refuse a dome that emits nothing, or lights beyond a float ``inputs:intensity``."""
-    if not result.total_energy > 0:
-        raise BadInputError(
-            f"{dome.path} emits no light: its texture is black (or all bad texels) "
-            "or its intensity·2^exposure·color is 0"
-        )
+    """Refuse lights beyond or below what a float ``inputs:intensity`` holds."""
     brightest = max((light.intensity for light in result.lights), default=0.0)
     if brightest > FLOAT32_MAX:
         raise BadInputError(
             f"{dome.path}: a light would need intensity {brightest:.3g}, beyond a float "
             "inputs:intensity; lower the dome's intensity or exposure"
         )
+    # Underflow, the mirror case: a channel whose E⊥ a float intensity·colour can no longer carry is lost light.
+    for light in result.lights:
+        carried = np.float32(light.intensity) * np.asarray(light.color, np.float32)
+        if np.any((light.illuminance > 0) & ~(carried > 0)):
+            raise BadInputError(
+                f"{dome.path}: a light would need intensity {light.intensity:.3g}, below a float "
+                "inputs:intensity (its light would be lost); raise the dome's intensity or exposure"
+            )
 
 
 def _budget_record(options: ConvertOptions, budget: dict | None, plan: Plan, dome_mode_rule: str) -> dict:
@@ -218,34 +213,32 @@ def convert(stage_path: str, options: ConvertOptions | None = None, *, progress:
     options = ConvertOptions(**{**vars(options), "dome_mode": plan.dome_mode})
     timings["stage"] = perf_counter() - start
 
-    environment = load_environment(dome, bad_texels=options.bad_texels, colorspace=options.colorspace,
-                                   progress=progress)
-    timings.update(environment.timings)
+    environment, table = _environment(dome, options, warnings, timings, progress)
     rgb, weights = environment.texture.rgb, environment.color_space[1]
-    start = perf_counter()
-    table = energy_table(rgb, dome.radiance_scale, weights)
-    timings["energy table"] = perf_counter() - start
     # The one cut of this dome, at any N: the budget's, the fixed N's and the LOD variants'.
     cut_at = partial(cut_environment, rgb, scale=dome.radiance_scale, rotation=dome.rotation,
                      method=options.method, angle=options.angle, table=table, luminance_weights=weights)
     result, budget = _cut(options, environment, dome, plan, cut_at, table, timings, progress)
-    if budget is not None:
-        if options.variants and budget["n"] not in options.variants:  # the chosen rig is a level, and selected
-            options = ConvertOptions(**{**vars(options), "variants": options.variants + (budget["n"],)})
-        if not budget["met"]:
-            warnings.append(_missed_tolerance(budget, plan))
+    if budget is not None and not budget["met"]:
+        warnings.append(_missed_tolerance(budget, plan))
     n = options.n if budget is None else budget["n"]
-    _checked_light(result, dome)
+    levels = {}
+    if options.variants:
+        start = perf_counter()
+        with progress.step(f"levels of detail {', '.join(map(str, options.variants))}"):
+            levels = {count: result if count == n else cut_at(count) for count in options.variants}
+        n, result = _selected_level(levels, n, budget, warnings)
+        timings["levels of detail"] = perf_counter() - start
+    for cut in (result, *levels.values()):
+        _checked_light(cut, dome)
 
     start = perf_counter()
     with progress.step("writing"):
-        layer = read.stage.GetRootLayer().pseudoRoot
         record = RigRecord(stage_path, dome, options, n, environment.digest, environment.color_space,
                            _budget_record(options, budget, plan, dome_mode_rule),
-                           {key: layer.GetInfo(key) for key in ("timeCodesPerSecond", "framesPerSecond")
-                            if layer.HasInfo(key)})
+                           source_stage_metadata(read.stage.GetRootLayer()))
         write_outputs(record, read.stage, rgb, result, table,
-                      animation=emission_animation(rgb, result.lights, dome, weights), cut_at=cut_at)
+                      animation=emission_animation(rgb, result.lights, dome, weights), levels=levels)
     timings["write"] = perf_counter() - start
     progress.done()
 
@@ -255,6 +248,7 @@ def convert(stage_path: str, options: ConvertOptions | None = None, *, progress:
     return Conversion(
         stage_path=stage_path, dome_path=dome.path, texture_asset=dome.texture_asset, texture_size=(width, height),
         layout=environment.layout, layout_reason=environment.layout_reason, texture_channels=texture.channels,
+        texture_layer=texture.layer,
         bad_texels=texture.bad_texels, bad_texel_policy=options.bad_texels, n=n, method=options.method,
         result=result, output_path=output, wrapper_path=wrapper, timings=timings, warnings=warnings,
         scene=read.scene, plan=plan, budget=budget,

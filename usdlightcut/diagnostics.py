@@ -19,14 +19,20 @@ import tempfile
 __all__ = ["captured_stderr"]
 
 
+def _flush() -> None:
+    """Flush Python's stdout and stderr, unless they are closed (``usdlightcut … >&-`` makes them None)."""
+    for stream in (sys.stdout, sys.stderr):
+        if stream is not None:
+            stream.flush()
+
+
 @contextlib.contextmanager
 def captured_stderr(lines: list[str], descriptors: tuple[int, ...] = (2,)):
     """
     Append to ``lines`` whatever is written meanwhile to the file
     ``descriptors`` (stderr by default; ``(1, 2)`` for stdout too).
     """
-    sys.stdout.flush()
-    sys.stderr.flush()
+    _flush()
     saved = []
     try:
         with tempfile.TemporaryFile() as sink:
@@ -39,8 +45,7 @@ def captured_stderr(lines: list[str], descriptors: tuple[int, ...] = (2,)):
             try:
                 yield
             finally:
-                sys.stdout.flush()
-                sys.stderr.flush()
+                _flush()
                 for descriptor, copy in saved:
                     os.dup2(copy, descriptor)
                     os.close(copy)

@@ -18,7 +18,7 @@ from time import perf_counter
 
 from usdlightcut.core.colour import resolve_color_space
 from usdlightcut.core.projection.resample import detect_layout, to_latlong
-from usdlightcut.errors import BadInputError
+from usdlightcut.errors import BadInputError, require_file
 from usdlightcut.progress import Progress
 from usdlightcut.texture import Texture, constant_texture, load_texture
 from usdlightcut.usd.stage import read_texture_bytes
@@ -43,14 +43,15 @@ def _in_package(dome) -> bool:
     return dome.texture_path.endswith("]") and not os.path.exists(dome.texture_path)
 
 
-def _load_dome_texture(dome, bad_texels: str) -> Texture:
+def _load_dome_texture(dome, bad_texels: str, layer: str | None) -> Texture:
     if not dome.texture_asset:
         return constant_texture()
     if not _in_package(dome):
-        return load_texture(dome.texture_path, name=dome.texture_asset, bad_texels=bad_texels)
+        return load_texture(dome.texture_path, name=dome.texture_asset, bad_texels=bad_texels, layer=layer)
     if not dome.texture_path.lower().rstrip("]").endswith(".exr"):
         raise BadInputError(f"texture {dome.texture_asset!r}: inside a package, only OpenEXR (.exr) is read")
-    return load_texture(read_texture_bytes(dome.texture_path), name=dome.texture_asset, bad_texels=bad_texels)
+    return load_texture(read_texture_bytes(dome.texture_path), name=dome.texture_asset, bad_texels=bad_texels,
+                        layer=layer)
 
 
 def _texture_state(dome):
@@ -72,6 +73,7 @@ def texture_hash(dome) -> str:
     if _in_package(dome):
         digest.update(read_texture_bytes(dome.texture_path))
         return digest.hexdigest()
+    require_file(dome.texture_path, "texture", dome.texture_asset)
     try:
         with open(dome.texture_path, "rb") as stream:
             for chunk in iter(lambda: stream.read(1 << 22), b""):
@@ -96,11 +98,13 @@ def _layout(dome, texture) -> tuple[str, str]:
     return detect_layout(height, width, texture.envmap)
 
 
-def load_environment(dome, *, bad_texels: str = "zero", colorspace: str | None = None,
+def load_environment(dome, *, bad_texels: str = "zero", colorspace: str | None = None, layer: str | None = None,
                      progress: Progress | None = None) -> Environment:
     """
     Read the texture of ``dome`` (:func:`usdlightcut.usd.dome.read_dome`),
-    find its layout and colour space, and resample it to latlong.
+    find its layout and colour space, and resample it to latlong. ``layer``:
+    the EXR layer (or part) to read, else the one the rule of
+    :mod:`usdlightcut.texture` chooses.
 
     Raises
     ------
@@ -114,7 +118,7 @@ def load_environment(dome, *, bad_texels: str = "zero", colorspace: str | None =
     with progress.step("loading texture"):
         before = _texture_state(dome)
         digest = texture_hash(dome)
-        texture = _load_dome_texture(dome, bad_texels)
+        texture = _load_dome_texture(dome, bad_texels, layer)
         if _texture_state(dome) != before:
             raise BadInputError(f"texture {dome.texture_asset!r} changed while it was being read; run again")
     layout, layout_reason = _layout(dome, texture)

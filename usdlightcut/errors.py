@@ -33,6 +33,9 @@ def require_file(path: str, what: str, name: str | None = None) -> None:
     name = path if name is None else name
     if os.path.isdir(path):
         raise BadInputError(f"{what} {name!r} is a directory, not a file")
+    if os.path.exists(path) and not os.path.isfile(path):
+        # Read, a FIFO or a device never ends: refuse it before anything opens it.
+        raise BadInputError(f"{what} {name!r} is not a regular file (a FIFO, device or socket)")
     if not os.path.isfile(path):
         raise BadInputError(f"{what} file {name!r} does not exist")
     if not os.access(path, os.R_OK):

@@ -10,6 +10,7 @@ the command line, the publishing hook and the tests alike, and checked once
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, fields, replace
 
 import numpy as np
@@ -21,7 +22,10 @@ from usdlightcut.core.profiles import DEFAULT_PROFILE, Profile, profile_named
 from usdlightcut.errors import BadInputError
 from usdlightcut.paths import default_output_path, default_wrapper_path, preview_step_paths
 
-__all__ = ["ConvertOptions"]
+__all__ = ["ConvertOptions", "MAX_LIGHTS"]
+
+#: The most regions a rig may ask for: a layer records N as a USD ``int``.
+MAX_LIGHTS = 2**31 - 1
 
 
 @dataclass(frozen=True)
@@ -60,6 +64,7 @@ class ConvertOptions:
     preview_width: int | None = None
     steps: bool = False
     bad_texels: str = "zero"
+    layer: str | None = None
     variants: tuple[int, ...] | None = None
     colorspace: str | None = None
     time: float | None = None
@@ -109,8 +114,8 @@ class ConvertOptions:
         if self.variants is None:
             return None
         variants = tuple(dict.fromkeys(int(v) for v in self.variants))
-        if not variants or min(variants) < 1:
-            raise BadInputError(f"--variants needs region counts >= 1, got {list(variants)}")
+        if not variants or min(variants) < 1 or max(variants) > MAX_LIGHTS:
+            raise BadInputError(f"--variants needs region counts from 1 to {MAX_LIGHTS}, got {list(variants)}")
         return variants
 
     def renderer(self) -> Profile:
@@ -141,8 +146,9 @@ class ConvertOptions:
 
 def _whole(value, what: str, largest: int | None = None) -> int:
     """A whole number >= 1 (not a bool, not a float with a fraction), or BadInputError."""
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer, float, np.floating)) or not (
-            np.isfinite(value) and float(value) == int(value) and value >= 1):
+    whole = isinstance(value, (int, np.integer)) and not isinstance(value, bool) or (
+        isinstance(value, (float, np.floating)) and math.isfinite(value) and float(value).is_integer())
+    if not whole or value < 1:
         raise BadInputError(f"{what} must be a whole number >= 1, got {value!r}")
     if largest is not None and value > largest:
         raise BadInputError(f"{what} must be at most {largest}, got {value!r}")
@@ -159,7 +165,7 @@ def _checked_budget(n, tolerance, max_n) -> tuple[int | str, float | None, int |
         return n, tolerance, _whole(DEFAULT_MAX_N if max_n is None else max_n, "--max-n", MAX_AUTO_N)
     if isinstance(n, str):
         raise BadInputError(f"-n is a number of lights or 'auto', not {n!r}")
-    n = _whole(n, "-n")
+    n = _whole(n, "-n", MAX_LIGHTS)
     if tolerance is not None:
         raise BadInputError(f"--tolerance sets an automatic N; it cannot go with -n {n}")
     if max_n is not None:

@@ -5,8 +5,11 @@ Every file a conversion writes, checked before and written whole
 -   :func:`check_outputs`: before any work, every planned output is
     writable, distinct and not the input stage.
 -   :func:`write_outputs`: the rig layer (with its LOD variants), the
-    ``--sublayer`` wrapper, the MaxScript, the JSON and the previews, each
-    written to a temporary file and renamed.
+    ``--sublayer`` wrapper, the MaxScript, the JSON and the previews: every
+    content built first, then all written as one
+    :class:`usdlightcut.writers.files.OutputTransaction`, so that a failing
+    output (a full disk, a preview that cannot be encoded, SIGTERM) leaves
+    none of them, and every file of an earlier run as it was.
 -   :class:`RigRecord`: what the outputs record of the conversion.
 """
 
@@ -14,7 +17,6 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass
-from typing import Callable
 
 import numpy as np
 
@@ -28,10 +30,11 @@ from usdlightcut.errors import BadInputError
 from usdlightcut.options import ConvertOptions
 from usdlightcut.paths import portable_path, preview_step_paths
 from usdlightcut.usd.layer import build_rig_layer
-from usdlightcut.usd.wrapper import build_wrapper_layer
+from usdlightcut.usd.wrapper import build_wrapper_layer, sublayer_path
 from usdlightcut.usd.dome import DomeSource, dome_inputs_hash
 from usdlightcut.version import __version__
-from usdlightcut.writers import check_output, rig_json, rig_maxscript, save_bytes, save_layer, save_text
+from usdlightcut.writers import check_output, rig_json, rig_maxscript
+from usdlightcut.writers.files import OutputTransaction
 from usdlightcut.writers.maxscript import DEFAULT_RADIUS
 from usdlightcut.writers.preview import DEFAULT_WIDTH, preview_image, preview_png
 
@@ -39,7 +42,12 @@ __all__ = ["RigRecord", "check_outputs", "write_outputs"]
 
 
 def check_outputs(stage_path: str, planned: list[tuple[str, str]], *, force: bool) -> list[tuple[str, str]]:
-    """Every output ``(path, kind)`` checked before anything is written: writable, distinct, not the input."""
+    """
+    Every output ``(path, kind)`` checked before anything is written:
+    writable, distinct, not the input, and a wrapper whose sublayers USD
+    finds. ``planned`` is :meth:`ConvertOptions.planned_outputs`: the rig
+    layer first, then the wrapper if any (the only other layer).
+    """
     seen: set[str] = set()
     for path, kind in planned:
         real = os.path.realpath(path)
@@ -49,6 +57,10 @@ def check_outputs(stage_path: str, planned: list[tuple[str, str]], *, force: boo
             raise BadInputError(f"two outputs are the same file {path!r}")
         seen.add(real)
         check_output(path, kind, force=force)
+    layers = [path for path, kind in planned if kind == "layer"]
+    for wrapper in layers[1:]:
+        for sublayer in (layers[0], stage_path):
+            sublayer_path(sublayer, wrapper)
     return list(planned)
 
 
@@ -63,7 +75,7 @@ class RigRecord:
     digest: str  #: the texture's hash
     color_space: tuple  #: ``(name, luminance weights, where the name came from)``
     budget: dict  #: how N and the dome mode were chosen (``nRule``, ``tolerance`` …)
-    timing: dict  #: the source stage's ``timeCodesPerSecond``/``framesPerSecond``
+    stage_metadata: dict  #: the source stage's upAxis, metersPerUnit, defaultPrim and time rates, for the rig layer
 
     def metadata(self, result: CutResult, beside: str) -> dict:
         """Provenance, with the source stage relative to the file it goes in."""
@@ -109,16 +121,14 @@ class RigRecord:
 
 
 def _rig_layer(record: RigRecord, result: CutResult, renderer: Profile, animation: dict | None,
-               cut_at: Callable[[int], CutResult], output: str):
-    """The rig layer of ``result``, with a LOD variant per ``--variants`` count."""
+               levels: dict[int, CutResult], output: str):
+    """The rig layer of ``result``, with a LOD variant per level of ``levels`` (N → its rig; ``--variants``)."""
     dome, options, n = record.dome, record.options, record.n
-    variants = list(options.variants or ())
+    variants = list(levels)
     lod = None
     if variants:
-        lod = {}
-        for count in variants:
-            cut = result if count == n else cut_at(count)
-            lod[f"n{count}"] = (authored_lights(renderer, cut.lights, dome), record.provenance(count, cut))
+        lod = {f"n{count}": (authored_lights(renderer, cut.lights, dome), record.provenance(count, cut))
+               for count, cut in levels.items()}
     shared = record._shared()
     return build_rig_layer(
         dome.path,
@@ -126,7 +136,7 @@ def _rig_layer(record: RigRecord, result: CutResult, renderer: Profile, animatio
         parent_to_world=dome.parent_to_world,
         dome_mode=options.dome_mode,
         animation=authored_animation(renderer, animation),
-        timing=record.timing,
+        stage_metadata=record.stage_metadata,
         metadata={**record.metadata(result, output), "textureHash": shared["textureHash"],
                   "domeHash": shared["domeHash"], **({"variants": ",".join(map(str, variants))} if variants else {})},
         provenance=record.provenance(n, result),
@@ -145,38 +155,59 @@ def _rig_layer(record: RigRecord, result: CutResult, renderer: Profile, animatio
     )
 
 
-def _write_previews(record: RigRecord, rgb: np.ndarray, result: CutResult, table: SummedAreaTable) -> None:
-    """The ``--preview`` picture of the cut, and with ``--steps`` one per round of splitting."""
+def _previews(record: RigRecord, rgb: np.ndarray, result: CutResult, table: SummedAreaTable) -> list[tuple[str, bytes]]:
+    """``(path, PNG)`` of the ``--preview`` picture of the cut, and with ``--steps`` of each round of splitting."""
     dome, options = record.dome, record.options
     width = options.preview_width or DEFAULT_WIDTH
-    picture = preview_image(rgb, result.regions, result.lights, rotation=dome.rotation, width=width)
-    save_bytes(preview_png(picture), options.preview)
+    pictures = [(options.preview, preview_png(preview_image(rgb, result.regions, result.lights,
+                                                            rotation=dome.rotation, width=width)))]
     if not options.steps:
-        return
+        return pictures
     for k, path in preview_step_paths(options.preview):
         regions = sample_regions(table, 2**k, method_named(options.method).sampler)
         lights = lights_from_regions(rgb, regions, scale=dome.radiance_scale, luminance_weights=record.color_space[1],
                                      rotation=dome.rotation, angle=options.angle)
-        save_bytes(preview_png(preview_image(rgb, regions, lights, rotation=dome.rotation, width=width)), path)
+        pictures.append((path, preview_png(preview_image(rgb, regions, lights, rotation=dome.rotation, width=width))))
+    return pictures
+
+
+def _texts(record: RigRecord, rgb: np.ndarray, result: CutResult) -> list[tuple[str, str]]:
+    """``(path, text)`` of the MaxScript and the JSON asked for."""
+    options, up_axis = record.options, record.dome.up_axis
+    texts = []
+    if options.maxscript:
+        texts.append((options.maxscript, rig_maxscript(
+            result.lights, metadata=record.metadata(result, options.maxscript), up_axis=up_axis,
+            radius=DEFAULT_RADIUS if options.radius is None else options.radius, multiplier=options.multiplier)))
+    if options.json_path:
+        height, width = rgb.shape[:2]
+        texts.append((options.json_path, rig_json(result.lights, metadata=record.metadata(result, options.json_path),
+                                                  up_axis=up_axis, texture_size=(width, height))))
+    return texts
 
 
 def write_outputs(record: RigRecord, stage, rgb: np.ndarray, result: CutResult, table: SummedAreaTable, *,
-                  animation: dict | None, cut_at: Callable[[int], CutResult]) -> None:
-    """Every output of the conversion ``record``, each written whole or not at all."""
+                  animation: dict | None, levels: dict[int, CutResult] | None = None) -> None:
+    """
+    Every output of the conversion ``record``: all of them, or (on any
+    failure, a :class:`BadInputError` for a failing write) none, every file
+    of an earlier run left as it was. ``levels``: the rig of each
+    ``--variants`` N, in the order listed.
+    """
     options, stage_path = record.options, record.stage_path
     output, wrapper = options.output_path(stage_path), options.wrapper_path(stage_path)
-    save_layer(_rig_layer(record, result, options.renderer(), animation, cut_at, output), output)
-    if wrapper:
-        save_layer(build_wrapper_layer(stage.GetRootLayer(), stage_path, output, wrapper), wrapper)
-    up_axis = record.dome.up_axis
-    if options.maxscript:
-        text = rig_maxscript(result.lights, metadata=record.metadata(result, options.maxscript), up_axis=up_axis,
-                             radius=DEFAULT_RADIUS if options.radius is None else options.radius,
-                             multiplier=options.multiplier)
-        save_text(text, options.maxscript)
-    if options.json_path:
-        height, width = rgb.shape[:2]
-        save_text(rig_json(result.lights, metadata=record.metadata(result, options.json_path), up_axis=up_axis,
-                           texture_size=(width, height)), options.json_path)
-    if options.preview:
-        _write_previews(record, rgb, result, table)
+    # Every content first: the temporaries exist only while they are written.
+    rig = _rig_layer(record, result, options.renderer(), animation, levels or {}, output)
+    layers = [(wrapper, build_wrapper_layer(stage.GetRootLayer(), stage_path, output, wrapper))] if wrapper else []
+    texts = _texts(record, rgb, result)
+    pictures = _previews(record, rgb, result, table) if options.preview else []
+    with OutputTransaction() as transaction:
+        for path, picture in pictures:
+            transaction.add_bytes(picture, path)
+        for path, text in texts:
+            transaction.add_text(text, path)
+        for path, layer in layers:
+            transaction.add_layer(layer, path)
+        # The rig last, renamed last: a new rig means every output is in place.
+        transaction.add_layer(rig, output)
+        transaction.commit()

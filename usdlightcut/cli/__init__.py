@@ -23,7 +23,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from usdlightcut.cli import check, convert, diff, evaluate, render_check
+from usdlightcut.cli import check, convert, diff, evaluate, plugin_path, render_check
 from usdlightcut.cli.arguments import Parser
 from usdlightcut.errors import (
     EXIT_BAD_INPUT,
@@ -39,7 +39,7 @@ from usdlightcut.version import __version__
 __all__ = ["main", "build_parser"]
 
 #: The commands, as ``usdlightcut --help`` lists them; the first is the default.
-COMMANDS = (convert.COMMAND, check.COMMAND, diff.COMMAND, evaluate.COMMAND, render_check.COMMAND)
+COMMANDS = (convert.COMMAND, check.COMMAND, diff.COMMAND, evaluate.COMMAND, render_check.COMMAND, plugin_path.COMMAND)
 
 #: What ``usdlightcut`` itself takes before a command; any other first word starts a conversion.
 OWN_OPTIONS = ("-h", "--help", "--version")

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from usdlightcut.cli.arguments import add_json_flag, add_rig_arguments, angle, light_count, tolerance
+from usdlightcut.cli.arguments import add_json_flag, add_rig_arguments, angle, finite_float, light_count, tolerance
 from usdlightcut.cli.formatting import check_report, check_summary, json_text
 from usdlightcut.cli.running import Command, print_out
 from usdlightcut.core.effects import DOME_MODES
@@ -26,13 +26,16 @@ def _add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="also require a rig that leaves the dome lighting (--dome-mode add)")
     parser.add_argument("--dome-mode", choices=DOME_MODES, help="also require this dome mode")
     parser.add_argument("--profile", choices=list(PROFILES), help="also require this renderer profile")
+    parser.add_argument("--time", type=finite_float, metavar="T",
+                        help="read the dome at time code T, as the conversion's --time (default: the stage's start)")
     add_json_flag(parser)
 
 
 def _check(arguments: argparse.Namespace) -> int:
     result = check_rig(arguments.stage, arguments.rig, dome=arguments.dome, n=arguments.n,
                        method=arguments.method, angle=arguments.angle, keep_dome=arguments.keep_dome,
-                       dome_mode=arguments.dome_mode, tolerance=arguments.tolerance, profile=arguments.profile)
+                       dome_mode=arguments.dome_mode, tolerance=arguments.tolerance, profile=arguments.profile,
+                       time=arguments.time)
     print_out(json_text(check_report(result)) if arguments.json else check_summary(result))
     return EXIT_OK if result.up_to_date else EXIT_STALE
 

@@ -109,6 +109,9 @@ def _add_input_arguments(group) -> None:
     group.add_argument("--bad-texels", choices=BAD_TEXEL_POLICIES, default="zero",
                        help="NaN, +-inf and negative texels: set to 0 (default, with a warning), "
                        "clamp (+inf to the largest finite value), or refuse (error)")
+    group.add_argument("--layer", metavar="NAME",
+                       help="the EXR layer (or part) to read when the texture has several, e.g. beauty "
+                       "(default: the unprefixed RGB, else beauty, rgba, rgb, combined)")
 
 
 def _add_other_outputs(group) -> None:
@@ -178,6 +181,7 @@ def _evaluation(stage: str, conversion: Conversion, options: ConvertOptions, eff
         effects=effects or plan.effects, glossy_alpha=None if effects else (plan.glossy_alpha or None),
         # the dome read as the conversion read it
         profile=options.profile, bad_texels=options.bad_texels, colorspace=options.colorspace, time=options.time,
+        layer=options.layer,
     )
 
 

@@ -23,6 +23,7 @@ def _add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--colorspace", metavar="NAME", help="the texture's colour space, as the rig was made")
     parser.add_argument("--bad-texels", choices=BAD_TEXEL_POLICIES, default="zero",
                         help="NaN, inf and negative texels, as the rig was made (default zero)")
+    parser.add_argument("--layer", metavar="NAME", help="the EXR layer (or part) to read, as the rig was made")
     parser.add_argument("--profile", choices=list(PROFILES), default=DEFAULT_PROFILE,
                         help="read the rig and the dome as this renderer does (default usd, the spec)")
     add_json_flag(parser)
@@ -31,7 +32,7 @@ def _add_arguments(parser: argparse.ArgumentParser) -> None:
 def _evaluate(arguments: argparse.Namespace) -> dict:
     return evaluate_rig(arguments.stage, arguments.rig, dome=arguments.dome, effects=arguments.effects,
                         time=arguments.time, colorspace=arguments.colorspace, bad_texels=arguments.bad_texels,
-                        profile=arguments.profile)
+                        profile=arguments.profile, layer=arguments.layer)
 
 
 COMMAND = report_command(

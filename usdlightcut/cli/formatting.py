@@ -62,6 +62,7 @@ def conversion_summary(report: dict) -> str:
         f"N={report['n']}, {report['method']}) in {report['output']}",
         f"texture {report['texture'] or '(none: constant dome)'} "
         f"{report['textureSize'][0]}x{report['textureSize'][1]} latlong ({report['textureChannels']}"
+        + (f" of layer {report['textureLayer']}" if report.get("textureLayer") else "")
         + ("" if report["layout"] == "latlong" else f"; resampled from {report['layout']}, {report['layoutReason']}")
         + "), "
         f"energy captured {report['energyCaptured']:.9f}",
@@ -93,14 +94,8 @@ def conversion_summary(report: dict) -> str:
 
 
 def conversion_warnings(report: dict) -> list[str]:
-    """The conversion's warnings, the bad texels included, one line each."""
-    warnings = list(report["warnings"])
-    bad = report["badTexels"]
-    if bad.get("any"):
-        kinds = ", ".join(f"{bad[kind]} {kind}" for kind in ("nan", "posinf", "neginf", "negative") if bad.get(kind))
-        rule = "set to 0" if report["badTexelPolicy"] == "zero" else "clamped (+inf to the largest finite value, the rest to 0)"
-        warnings.append(f"{bad['any']} bad texel(s) ({kinds}) {rule}; see --bad-texels")
-    return warnings
+    """The conversion's warnings (the bad texels' included), one line each."""
+    return list(report["warnings"])
 
 
 def evaluation_summary(report: dict) -> str:

@@ -70,7 +70,9 @@ def guarded(work: Callable[[], int], internal: int = EXIT_INTERNAL) -> int:
 
 
 def print_out(text: str) -> None:
-    """Print on stdout; a reader that went away (``| head``) is not an error."""
+    """Print on stdout; a reader that went away (``| head``) or a closed stdout (``>&-``) is not an error."""
+    if sys.stdout is None:
+        return
     try:
         print(text)
         sys.stdout.flush()

@@ -27,7 +27,7 @@ from usdlightcut.core.rig import DistantLight, Region, rotated
 from usdlightcut.core.sampling import SummedAreaTable, luminance_energy, sample_regions
 from usdlightcut.errors import BadInputError
 
-__all__ = ["CutResult", "cut_environment", "energy_table", "angle_rule", "ANGLE_RULE", "DEFAULT_N"]
+__all__ = ["CutResult", "cut_environment", "energy_table", "checked_map", "angle_rule", "ANGLE_RULE", "DEFAULT_N"]
 
 #: A common fixed N (``-n 64``): about 0.1 % diffuse error on real HDRIs.
 DEFAULT_N = 64
@@ -81,11 +81,37 @@ def energy_table(
 ) -> SummedAreaTable:
     """
     Summed-area table of luminance × solid angle of a latlong map, the
-    input of every sampling method.
+    input of every sampling method; the map is checked
+    (:func:`checked_map`).
     """
+    checked_map(rgb)
     height, width = rgb.shape[:2]
     weights = np.asarray(luminance_weights, np.float64) * _checked_scale(scale)
     return luminance_energy(rgb, weights, row_solid_angles(height, width))
+
+
+def checked_map(rgb: np.ndarray) -> None:
+    """
+    Refuse what is no latlong radiance map: not ``(H, W, 3)``, empty, or with
+    a NaN, infinite or negative texel (the command line repairs those by
+    ``--bad-texels`` when it reads a texture; the API refuses them).
+
+    Examples
+    --------
+    >>> checked_map(np.full((2, 4, 3), np.nan))
+    Traceback (most recent call last):
+    ...
+    usdlightcut.errors.BadInputError: the map has 8 NaN, infinite or negative texels; repair them first (radiance is finite and >= 0)
+    """
+    if np.ndim(rgb) != 3 or np.shape(rgb)[2] != 3 or not np.size(rgb):
+        raise BadInputError(f"a latlong map is an (H, W, 3) array of H, W >= 1, got shape {np.shape(rgb)}")
+    if not np.issubdtype(np.asarray(rgb).dtype, np.floating):
+        raise BadInputError(f"a latlong map holds floats (linear radiance), got {np.asarray(rgb).dtype}")
+    # Two passes, no temporaries: a NaN or −inf makes the minimum fail, +inf the maximum.
+    if not (np.min(rgb) >= 0 and np.max(rgb) < np.inf):
+        bad = int(np.count_nonzero(~(np.isfinite(rgb) & (rgb >= 0)).all(axis=-1)))
+        raise BadInputError(f"the map has {bad} NaN, infinite or negative texels; repair them first "
+                            "(radiance is finite and >= 0)")
 
 
 def cut_environment(

@@ -23,7 +23,8 @@ def irradiance_error(reference: np.ndarray, approximation: np.ndarray, weights: 
     ``relRMS`` (RMS error over RMS reference, in luminance), ``maxRel``
     (largest relative luminance error where the reference exceeds 1% of its
     maximum) and ``relRMSrgb`` (relRMS per channel); luminance with
-    ``weights`` (the texture's colour space).
+    ``weights`` (the texture's colour space). Against a reference without
+    light the errors are NaN and ``undefined`` is True.
 
     Examples
     --------
@@ -36,8 +37,11 @@ def irradiance_error(reference: np.ndarray, approximation: np.ndarray, weights: 
     y_ref = reference @ weights
     y_app = approximation @ weights
     rms = float(np.sqrt(np.mean(y_ref**2))) if y_ref.size else 0.0
-    rel_rms = float(np.sqrt(np.mean((y_app - y_ref) ** 2)) / rms) if rms > 0 else 0.0
-    mask = y_ref > 0.01 * y_ref.max() if y_ref.size else y_ref.astype(bool)
+    if not rms > 0:
+        # Against no light at all, a relative error means nothing: never report it as 0 (perfect).
+        return {"relRMS": float("nan"), "maxRel": float("nan"), "relRMSrgb": [float("nan")] * 3, "undefined": True}
+    rel_rms = float(np.sqrt(np.mean((y_app - y_ref) ** 2)) / rms)
+    mask = y_ref > 0.01 * y_ref.max()
     max_rel = float(np.max(np.abs(y_app - y_ref)[mask] / y_ref[mask])) if np.any(mask) else 0.0
     channel_rms = np.sqrt(np.mean(reference**2, axis=0))
     channel_err = np.sqrt(np.mean((approximation - reference) ** 2, axis=0))

@@ -22,7 +22,8 @@ from usdlightcut.core.profiles import PROFILES
 from usdlightcut.errors import BadInputError
 from usdlightcut.paths import default_output_path
 from usdlightcut.pipeline.provenance import differences, provenance_now, read_provenance, requested
-from usdlightcut.usd.dome import find_domes, read_dome
+from usdlightcut.usd.dome import read_dome
+from usdlightcut.usd.domes import find_domes
 from usdlightcut.usd.scene import analyse_scene
 from usdlightcut.usd.stage import open_stage
 
@@ -100,6 +101,7 @@ def check_rig(
     bad_texels: str | None = None,
     tolerance: float | str | None = None,
     profile: str | None = None,
+    time: float | None = None,
 ) -> CheckResult:
     """
     Is the rig at ``rig_path`` (default ``<stage>.lightcut.usda``) up to date
@@ -110,7 +112,8 @@ def check_rig(
     ``keep_dome`` is ``dome_mode="add"``); parameters left None are not. A
     rig whose N or dome mode came from the scene is also stale when the
     scene's effects changed. Without ``dome``, the stage's only dome, or the
-    rig's own.
+    rig's own. ``time``: read the dome at that time code, as ``convert``'s
+    ``time`` (default: the stage's start time, else the earliest sample).
 
     Raises
     ------
@@ -127,7 +130,7 @@ def check_rig(
     stage = open_stage(stage_path, [])
     if dome is None and recorded and recorded.get("sourceDome") in find_domes(stage):
         dome = recorded["sourceDome"]
-    source = read_dome(stage, dome)
+    source = read_dome(stage, dome, time)
     current = provenance_now(source)
     current["requested"] = requested(n, method, angle, asked_dome_mode(keep_dome, dome_mode), variants, bad_texels,
                                      tolerance, profile)

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+import numpy as np
+
 from usdlightcut.core.effects import EFFECTS
 from usdlightcut.core.geometry import world_up
 from usdlightcut.environment import load_environment
@@ -34,6 +36,7 @@ def evaluate_rig(
     effects=None,
     bad_texels: str = "zero",
     colorspace: str | None = None,
+    layer: str | None = None,
     time: float | None = None,
     glossy_alpha=None,
     profile: str = "usd",
@@ -62,7 +65,9 @@ def evaluate_rig(
         raise BadInputError(f"unknown effect {unknown[0]!r}; choose from {', '.join(EFFECTS)}")
     rig = compose_rig(stage_path, rig_path, dome=dome, time=time, profile=profile)
     source = rig.source
-    environment = load_environment(source, bad_texels=bad_texels, colorspace=colorspace)
+    environment = load_environment(source, bad_texels=bad_texels, colorspace=colorspace, layer=layer)
+    if not (np.any(environment.texture.rgb > 0) and np.any(np.asarray(rig.dome_scale) > 0)):
+        raise BadInputError(f"{source.path} gives no light: there is nothing to measure a rig against")
     reference = DomeReference(
         environment.texture.rgb,
         scale=rig.dome_scale,

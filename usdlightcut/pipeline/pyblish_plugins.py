@@ -10,18 +10,29 @@ An instance of family ``usdlightcut`` (or any family listed in
 ``"lightcutOptions"`` (keyword arguments of :func:`usdlightcut.publish`, e.g.
 ``{"n": 64}``).
 
--   :class:`ValidateLightcutRig` (validation order) fails the publish when
-    the rig is stale or missing, saying why; its action
-    :class:`RegenerateLightcutRig` regenerates it from the validator's
-    context menu (or from code).
--   :class:`ExtractLightcutRig` (extraction order) writes the rig when it is
-    stale or missing and touches nothing otherwise; it records the
-    :class:`usdlightcut.PublishResult` in ``instance.data["lightcutResult"]``.
+The flow :func:`register` sets up (both plug-ins): a publish makes its own
+rig, then validates it.
 
-A pipeline that wants rigs made during publishing registers the extractor
-(and, after it, the validator's check is what integration relies on); one
-that wants artists to have fresh rigs before publishing registers the
-validator. :func:`register` registers all three.
+-   :class:`ExtractLightcutRig` (order :data:`EXTRACT_ORDER`, just before
+    :data:`pyblish.api.ValidatorOrder`) writes the rig when it is stale or
+    missing and touches nothing otherwise; it records the
+    :class:`usdlightcut.PublishResult` in ``instance.data["lightcutResult"]``.
+    It runs inside Pyblish's validation range (orders 0.5 to 1.5), so a rig
+    that cannot be made (no dome, an unreadable texture) fails the publish
+    as a validation does: nothing is extracted or integrated after it.
+-   :class:`ValidateLightcutRig` (validation order) then checks the rig is
+    up to date, saying why not.
+
+Writing before validation is deliberate: the rig is derived from the stage
+alone and :func:`usdlightcut.publish` is idempotent, so the worst a later
+failed validation leaves behind is an up-to-date rig beside the stage. At
+extraction order the rig would come too late for the validator (which
+would stop every publish of a stale rig before it could be made).
+
+A pipeline in which artists own their rigs registers the validator alone:
+a stale or missing rig then fails the publish, and the validator's action
+:class:`RegenerateLightcutRig` (*Regenerate usdlightcut rig*, in a Pyblish
+GUI's menu of the failed validator) makes it; the next publish passes.
 """
 
 from __future__ import annotations
@@ -31,9 +42,20 @@ import pyblish.api
 from usdlightcut.pipeline.check import CHECK_PARAMETERS, check_rig
 from usdlightcut.pipeline.publishing import publish
 
-__all__ = ["ValidateLightcutRig", "ExtractLightcutRig", "RegenerateLightcutRig", "register", "deregister", "FAMILIES"]
+__all__ = [
+    "ValidateLightcutRig",
+    "ExtractLightcutRig",
+    "RegenerateLightcutRig",
+    "register",
+    "deregister",
+    "FAMILIES",
+    "EXTRACT_ORDER",
+]
 
 FAMILIES = ["usdlightcut"]
+
+#: The extractor's order: before the validator, still in the validation range.
+EXTRACT_ORDER = pyblish.api.ValidatorOrder - 0.1
 
 
 def _arguments(instance) -> tuple[str, str | None, dict]:
@@ -77,9 +99,9 @@ class ValidateLightcutRig(pyblish.api.InstancePlugin):
 
 
 class ExtractLightcutRig(pyblish.api.InstancePlugin):
-    """Write the usdlightcut rig when it is stale or missing."""
+    """Write the usdlightcut rig when it is stale or missing, before it is validated."""
 
-    order = pyblish.api.ExtractorOrder
+    order = EXTRACT_ORDER
     families = FAMILIES
     label = "usdlightcut rig"
 
@@ -90,15 +112,17 @@ class ExtractLightcutRig(pyblish.api.InstancePlugin):
         self.log.info("usdlightcut rig %s: %s", result.rig_path, result.action)
 
 
-PLUGINS = (ValidateLightcutRig, ExtractLightcutRig)
+#: What :func:`register` registers: the rig made, then validated (the action comes with the validator).
+PLUGINS = (ExtractLightcutRig, ValidateLightcutRig)
 
 
 def register() -> None:
-    """Register the plug-ins with Pyblish."""
+    """Register the extractor and the validator with Pyblish: a publish makes its own rig."""
     for plugin in PLUGINS:
         pyblish.api.register_plugin(plugin)
 
 
 def deregister() -> None:
+    """Deregister what :func:`register` registered."""
     for plugin in PLUGINS:
         pyblish.api.deregister_plugin(plugin)

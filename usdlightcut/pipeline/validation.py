@@ -7,6 +7,16 @@ The check of :func:`usdlightcut.pipeline.check_rig`, as a
 prim with the ``LightcutRigAPI`` schema) is compared with the dome beside
 it — texture bytes, dome inputs, tool version. :func:`register_validator`
 registers it (``import usdlightcut`` does, where USD has UsdValidation).
+
+The validator is declared in the package's ``plugInfo.json`` (a Python USD
+plug-in named ``usdlightcut``, see :mod:`usdlightcut.usd.schema`): a tool
+that never imports usdlightcut but has the plug-in folder on
+``PXR_PLUGINPATH_NAME`` lists it in the validation registry, and loading it
+there makes USD import :mod:`usdlightcut`, whose import registers this
+implementation. A process whose validation registry was made before the
+declaration was registered (a host that used UsdValidation before importing
+usdlightcut, without the variable) gets the same validator registered with
+its metadata, read from the same ``plugInfo.json``.
 """
 
 from __future__ import annotations
@@ -15,7 +25,7 @@ from usdlightcut.errors import BadInputError
 from usdlightcut.pipeline.provenance import differences, provenance_now
 from usdlightcut.usd.dome import read_dome
 from usdlightcut.usd.layer import rig_scope_path
-from usdlightcut.usd.schema import RIG_API
+from usdlightcut.usd.schema import RIG_API, declared_validator
 
 __all__ = ["VALIDATOR_NAME", "register_validator", "stage_rig_errors"]
 
@@ -75,15 +85,6 @@ def register_validator() -> bool:
     if registry.HasValidator(VALIDATOR_NAME):
         _registered = True
         return True
-    metadata = UsdValidation.ValidatorMetadata(
-        name=VALIDATOR_NAME,
-        doc="usdlightcut rigs composed on the stage are up to date with their DomeLight "
-        "(texture bytes, dome inputs, tool version).",
-        keywords=["usdlightcut"],
-        schemaTypes=[],
-        isTimeDependent=False,
-        isSuite=False,
-    )
 
     def validate(stage, time_range=None):
         return [
@@ -96,6 +97,21 @@ def register_validator() -> bool:
             for path, message in stage_rig_errors(stage)
         ]
 
-    registry.RegisterStageValidator(metadata, validate)
+    if registry.GetValidatorMetadata(VALIDATOR_NAME) is not None:
+        # Declared by our plugInfo.json: the registry has its metadata and wants only its task
+        # (this runs inside USD's loading of the plug-in, or after an ordinary import).
+        registry.RegisterPluginStageValidator(VALIDATOR_NAME, validate)
+    else:
+        # The registry was made before our plug-in was registered: it never reads it now.
+        declared = declared_validator(VALIDATOR_NAME)
+        metadata = UsdValidation.ValidatorMetadata(
+            name=VALIDATOR_NAME,
+            doc=declared["doc"],
+            keywords=declared["keywords"],
+            schemaTypes=[],
+            isTimeDependent=False,
+            isSuite=False,
+        )
+        registry.RegisterStageValidator(metadata, validate)
     _registered = True
     return True

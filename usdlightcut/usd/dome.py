@@ -2,9 +2,8 @@
 The dome, as plain data
 =======================
 
--   :func:`find_domes`: the DomeLight and DomeLight_1 prims of a stage.
--   :func:`read_dome`: what the converter needs of one dome, at one time, as
-    a :class:`DomeSource`.
+-   :func:`read_dome`: what the converter needs of one dome (found by
+    :mod:`usdlightcut.usd.domes`), at one time, as a :class:`DomeSource`.
 -   :func:`dome_inputs_hash`: every input a conversion reads besides the
     texture's bytes, hashed (what ``check`` compares).
 
@@ -28,10 +27,11 @@ from pxr import Sdf, Usd, UsdGeom, UsdLux
 
 from usdlightcut.errors import BadInputError
 from usdlightcut.markers import LAYER_KEY
+from usdlightcut.usd.domes import pick_dome
+from usdlightcut.usd.transforms import linear_part, orthogonal_factor, pole_axis_rotation
 
 __all__ = [
     "DomeSource",
-    "find_domes",
     "read_dome",
     "default_time",
     "dome_inputs_hash",
@@ -135,48 +135,22 @@ class DomeSource:
         return scale
 
 
-def _is_dome(prim: Usd.Prim) -> bool:
-    return prim.IsA(UsdLux.DomeLight) or prim.IsA(UsdLux.DomeLight_1)
-
-
-def find_domes(stage: Usd.Stage) -> list[str]:
-    """Paths of the active dome lights of ``stage``, in traversal order."""
-    return [str(prim.GetPath()) for prim in stage.Traverse() if _is_dome(prim)]
-
-
-def _pick_dome(stage: Usd.Stage, dome_path: str | None) -> Usd.Prim:
-    domes = find_domes(stage)
-    listing = ", ".join(domes) if domes else "none"
-    if dome_path is not None:
-        prim = stage.GetPrimAtPath(dome_path) if Sdf.Path.IsValidPathString(dome_path) else None
-        if not prim or not _is_dome(prim) or not prim.IsActive():
-            raise BadInputError(
-                f"--dome {dome_path} is not a DomeLight on this stage (domes: {listing})"
-            )
-        return prim
-    if not domes:
-        raise BadInputError("the stage has no DomeLight or DomeLight_1 prim")
-    if len(domes) > 1:
+def _authored_asset(attribute: Usd.Attribute, time: Usd.TimeCode, asked: bool, where: str) -> tuple[str, str]:
+    """
+    ``inputs:texture:file`` as USD resolves it at ``time`` (time samples beat
+    a default). An asset that changes over time is refused unless the time
+    was asked for: one rig lights one texture.
+    """
+    assets = sorted({value.path for t in attribute.GetTimeSamples()
+                     if (value := attribute.Get(t)) is not None and value.path})
+    if len(assets) > 1 and not asked:
+        shown = ", ".join(f"@{asset}@" for asset in assets[:3]) + (f" and {len(assets) - 3} more" if len(assets) > 3
+                                                                   else "")
         raise BadInputError(
-            f"the stage has {len(domes)} domes, pick one with --dome: {listing}"
+            f"{where}: inputs:texture:file is animated ({len(assets)} textures: {shown}); a rig lights one "
+            "texture: convert each frame's with --time T"
         )
-    return stage.GetPrimAtPath(domes[0])
-
-
-def _linear_part(matrix) -> np.ndarray:
-    """3×3 linear part of a Gf.Matrix4d, for column vectors (Gf is row-vector)."""
-    return np.array([[matrix[i][j] for j in range(3)] for i in range(3)]).T
-
-
-def _orthogonal_factor(linear: np.ndarray, what: str) -> np.ndarray:
-    u, singular, vt = np.linalg.svd(linear)
-    if singular[-1] <= 1e-12 * max(singular[0], 1e-300):
-        raise BadInputError(f"{what} has a degenerate (zero-scale) transform")
-    return u @ vt
-
-
-def _authored_asset(attribute: Usd.Attribute) -> tuple[str, str]:
-    value = attribute.Get()
+    value = attribute.Get(time)
     if value is None or not value.path:
         return "", ""
     return value.path, value.resolvedPath
@@ -222,10 +196,10 @@ def read_dome(stage: Usd.Stage, dome_path: str | None = None, time: float | None
         No dome, several domes and no ``dome_path``, an unresolvable
         texture, or a texture layout the converter does not handle.
     """
-    prim = _pick_dome(stage, dome_path)
+    prim = pick_dome(stage, dome_path)
     path = str(prim.GetPath())
-    light = UsdLux.LightAPI(prim)
     dome = UsdLux.DomeLight_1(prim) if prim.IsA(UsdLux.DomeLight_1) else UsdLux.DomeLight(prim)
+    asked = time is not None
     time = default_time(stage) if time is None else Usd.TimeCode(float(time))
 
     texture_format = dome.GetTextureFormatAttr().Get(time) or "automatic"
@@ -234,33 +208,27 @@ def read_dome(stage: Usd.Stage, dome_path: str | None = None, time: float | None
             f"{path}: inputs:texture:format {texture_format!r} is not supported yet "
             f"(supported: {', '.join(SUPPORTED_FORMATS)})"
         )
-    asset, resolved = _authored_asset(dome.GetTextureFileAttr())
+    asset, resolved = _authored_asset(dome.GetTextureFileAttr(), time, asked, path)
     if asset and not resolved:
         raise BadInputError(f"{path}: texture file @{asset}@ not found")
 
     cache = UsdGeom.XformCache(time)
-    bare = _without_rigs(stage)
-    world = _linear_part(cache.GetLocalToWorldTransform(prim))
-    rotation = _orthogonal_factor(world, path)
+    world = linear_part(cache.GetLocalToWorldTransform(prim))
+    # The rotation is scale-free: take it from the matrix scaled exactly into range.
+    rotation = orthogonal_factor(world, path)
     if prim.IsA(UsdLux.DomeLight_1):
-        rotation = rotation @ _pole_axis_rotation(stage, dome)
+        rotation = rotation @ pole_axis_rotation(stage, dome)
     parent = prim.GetParent()
     parent_to_world = (
-        _linear_part(cache.GetLocalToWorldTransform(parent)) if parent.GetPath() != Sdf.Path.absoluteRootPath else np.eye(3)
+        linear_part(cache.GetLocalToWorldTransform(parent)) if parent.GetPath() != Sdf.Path.absoluteRootPath else np.eye(3)
     )
-    _orthogonal_factor(parent_to_world, str(parent.GetPath()))
-
-    def value(attribute, fallback):
-        # A blocked or unauthored input without a schema fallback.
-        found = attribute.Get(time)
-        return fallback if found is None else found
+    orthogonal_factor(parent_to_world, f"{path}'s parent {parent.GetPath()}")
 
     if UsdGeom.Imageable(prim).ComputeVisibility(time) == UsdGeom.Tokens.invisible:
         raise BadInputError(f"{path} is invisible: it lights nothing, so there is nothing to convert")
-    color = value(light.GetColorAttr(), (1.0, 1.0, 1.0))
-    temperature = None
-    if value(light.GetEnableColorTemperatureAttr(), False):
-        temperature = float(value(light.GetColorTemperatureAttr(), 6500.0))
+    emission = _read_emission(UsdLux.LightAPI(prim), _without_rigs(stage), time)
+    _check_emission(path, emission)  # before any C++ call sees them: a NaN crashes the blackbody
+    temperature = emission["colorTemperature"]
     carried, schemas = _carried_properties(prim, time)
     return DomeSource(
         path=path,
@@ -271,13 +239,13 @@ def read_dome(stage: Usd.Stage, dome_path: str | None = None, time: float | None
         rotation=rotation,
         parent_to_world=parent_to_world,
         up_axis=str(UsdGeom.GetStageUpAxis(stage)),
-        intensity=float(value(light.GetIntensityAttr(), 1.0)),
-        exposure=float(value(light.GetExposureAttr(), 0.0)),
-        color=tuple(float(c) for c in color),
+        intensity=float(emission["intensity"]),
+        exposure=float(emission["exposure"]),
+        color=tuple(float(c) for c in emission["color"]),
         color_temperature=temperature,
         blackbody=None if temperature is None else tuple(blackbody_rgb(temperature).tolist()),
-        diffuse=_beneath_rigs(bare, light.GetDiffuseAttr(), time, 1.0),
-        specular=_beneath_rigs(bare, light.GetSpecularAttr(), time, 1.0),
+        diffuse=emission["diffuse"],
+        specular=emission["specular"],
         carried=carried,
         applied_schemas=schemas,
         texture_color_space=(str(dome.GetTextureFileAttr().GetColorSpace()) or None)
@@ -285,6 +253,31 @@ def read_dome(stage: Usd.Stage, dome_path: str | None = None, time: float | None
         time=None if time.IsEarliestTime() else float(time.GetValue()),
         emission_animation=_emission_animation(prim),
     )
+
+
+def _read_emission(light: UsdLux.LightAPI, bare: Usd.Stage, time: Usd.TimeCode) -> dict:
+    """The dome's emission inputs at ``time``: intensity, exposure, colour, temperature (None when off), multipliers."""
+
+    def value(attribute, fallback):
+        # A blocked or unauthored input without a schema fallback.
+        found = attribute.Get(time)
+        return fallback if found is None else found
+
+    temperature = None
+    if value(light.GetEnableColorTemperatureAttr(), False):
+        temperature = float(value(light.GetColorTemperatureAttr(), 6500.0))
+    return {"intensity": value(light.GetIntensityAttr(), 1.0), "exposure": value(light.GetExposureAttr(), 0.0),
+            "color": tuple(value(light.GetColorAttr(), (1.0, 1.0, 1.0))), "colorTemperature": temperature,
+            "diffuse": _beneath_rigs(bare, light.GetDiffuseAttr(), time, 1.0),
+            "specular": _beneath_rigs(bare, light.GetSpecularAttr(), time, 1.0)}
+
+
+def _check_emission(path: str, emission: dict) -> None:
+    """Refuse a NaN or infinite emission input (the dome's intensity, exposure, colour, temperature, multipliers)."""
+    for name, found in emission.items():
+        values = [] if found is None else np.ravel(np.asarray(found, np.float64))
+        if not np.all(np.isfinite(values)):
+            raise BadInputError(f"{path}: inputs:{name} is {found!r}; a dome's emission inputs must be finite")
 
 
 def _without_rigs(stage: Usd.Stage) -> Usd.Stage:
@@ -334,18 +327,6 @@ def _carried_properties(prim: Usd.Prim, time) -> tuple[tuple, tuple[str, ...]]:
     return tuple(carried), schemas
 
 
-def _pole_axis_rotation(stage: Usd.Stage, dome: UsdLux.DomeLight_1) -> np.ndarray:
-    """
-    DomeLight_1's pole axis: "Z" (or "scene" on a Z-up stage) turns the
-    texture's top from +Y to +Z by +90° about X before the dome's transform.
-    """
-    pole = dome.GetPoleAxisAttr().Get() or "scene"
-    z_up = pole == "Z" or (pole == "scene" and UsdGeom.GetStageUpAxis(stage) == UsdGeom.Tokens.z)
-    if not z_up:
-        return np.eye(3)
-    return np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
-
-
 def dome_inputs_hash(dome: DomeSource) -> str:
     """
     SHA-256 of every dome input a conversion reads besides the texture's
@@ -363,7 +344,7 @@ def dome_inputs_hash(dome: DomeSource) -> str:
     parent = np.asarray(dome.parent_to_world, np.float64)
     singular = np.linalg.svd(parent, compute_uv=False)
     similarity = singular[0] - singular[-1] <= 1e-9 * singular[0]
-    relative = _orthogonal_factor(parent, "the dome's parent").T @ dome.rotation
+    relative = orthogonal_factor(parent, "the dome's parent").T @ dome.rotation
     record = {
         "type": dome.type_name,
         "format": dome.texture_format,

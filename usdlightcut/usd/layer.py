@@ -30,7 +30,9 @@ Precision (part of the layer-diff contract): that of
 :func:`usdlightcut.core.rig.rounded` — intensity to 7 significant digits, colour
 to 7 decimals, angle to 1e-4 degree — and quaternion components to 1e-9; the
 attribute types are those of UsdLux (float, color3f) and ``quatd``. Layer metadata records what made the
-layer, never a time or an absolute path.
+layer, never a time or an absolute path, and repeats the source stage's metadata
+(:data:`SOURCE_STAGE_METADATA`): the rig is only ever composed over that stage, and opened alone
+it then passes USD's own validators (``upAxis``, ``metersPerUnit``, a ``defaultPrim``).
 """
 
 from __future__ import annotations
@@ -42,7 +44,7 @@ from pxr import Gf, Sdf
 
 from usdlightcut.core.effects import DOME_MODES
 from usdlightcut.errors import BadInputError
-from usdlightcut.usd.orientation import light_orientation, quaternion_matrix
+from usdlightcut.usd.orientation import light_orientation, power_of_two_scaled, quaternion_matrix
 from usdlightcut.core.rig import DistantLight, named_lights, rounded, significant
 from usdlightcut.usd.schema import LIGHT_API, RIG_API
 from usdlightcut.markers import LAYER_KEY
@@ -51,10 +53,26 @@ __all__ = [
     "build_rig_layer",
     "set_metadata",
     "rig_scope_path",
+    "source_stage_metadata",
     "METADATA_KEY",
+    "SOURCE_STAGE_METADATA",
 ]
 
 METADATA_KEY = LAYER_KEY
+
+#: The source root layer's metadata a rig layer repeats: the time rates (USD
+#: rescales a sublayer's time samples authored at other rates), the up axis and
+#: the units (what the lights' directions are in), and the ``defaultPrim``,
+#: kept only where the rig authors that prim (the dome's ancestors are ``over``
+#: prims of the rig; an ``over`` satisfies USD's validator).
+SOURCE_STAGE_METADATA = ("defaultPrim", "upAxis", "metersPerUnit", "timeCodesPerSecond", "framesPerSecond")
+
+
+def source_stage_metadata(source_layer: Sdf.Layer) -> dict:
+    """The :data:`SOURCE_STAGE_METADATA` authored on ``source_layer`` (the source stage's root layer)."""
+    root = source_layer.pseudoRoot
+    return {key: root.GetInfo(key) for key in SOURCE_STAGE_METADATA if root.HasInfo(key)}
+
 
 def _is_similarity(linear: np.ndarray) -> bool:
     """A rotation times a uniform scale: directions survive it unbent."""
@@ -71,7 +89,8 @@ def _light_transform(direction: np.ndarray, parent: np.ndarray) -> tuple[str, ob
     rotation with scale removed) agrees.
     """
     if _is_similarity(parent):
-        local = np.linalg.solve(parent, direction)
+        # The direction is scale-free: solve with the parent scaled exactly into range (1e±200 parents).
+        local = np.linalg.solve(power_of_two_scaled(parent), direction)
         quaternion = [round(c, 9) + 0.0 for c in light_orientation(local / np.linalg.norm(local))]
         return "xformOp:orient", Gf.Quatd(*quaternion)
     world = quaternion_matrix(light_orientation(direction))
@@ -240,7 +259,7 @@ def build_rig_layer(
     default_variant: str | None = None,
     emission: Mapping[str, object] | None = None,
     animation: Mapping[tuple, list] | None = None,
-    timing: Mapping[str, float] | None = None,
+    stage_metadata: Mapping[str, object] | None = None,
     extension: str = "usda",
 ) -> Sdf.Layer:
     """
@@ -258,11 +277,9 @@ def build_rig_layer(
         light's direction is taken into that frame so that, inherited, it
         points the right way in the world.
     dome_mode
-        One of :data:`DOME_MODES`: ``replace`` (the dome's diffuse and
-        specular off: it stays visible to the camera), ``hybrid`` (the dome
-        keeps its specular, the lights get ``inputs:specular = 0``), ``add``
-        (the dome untouched: its light counts twice), ``deactivate`` (the
-        dome ``active = false``).
+        One of :data:`DOME_MODES`: what the layer does to the dome, as the
+        module's docstring lists (``add`` leaves it lighting: its light
+        counts twice; in ``hybrid`` the lights get ``inputs:specular = 0``).
     metadata
         Entries of ``customLayerData["usdlightcut"]``.
     provenance
@@ -285,15 +302,15 @@ def build_rig_layer(
     animation
         Region (as a tuple) → ``[(time, E⊥ RGB), …]``: those lights get time
         samples on ``inputs:intensity`` and ``inputs:color``.
-    timing
-        ``timeCodesPerSecond`` / ``framesPerSecond`` of the source's root
-        layer: a sublayer with other rates is rescaled by USD, so the rig's
-        time samples must be authored at the same rates.
+    stage_metadata
+        The source stage's metadata (:func:`source_stage_metadata`: time
+        rates, up axis, units, defaultPrim), repeated in the layer; the
+        defaultPrim only if the rig authors that prim.
     extension
         Format of the layer, ``"usda"`` or ``"usdc"``.
     """
     parent = np.eye(3) if parent_to_world is None else np.asarray(parent_to_world, np.float64)
-    layer = _new_layer(dome_path, metadata, timing, extension)
+    layer = _new_layer(dome_path, metadata, stage_metadata, extension)
     dome = Sdf.Path(dome_path)
     parent_path = dome.GetParentPath()
     if variants and parent_path == Sdf.Path.absoluteRootPath:
@@ -307,17 +324,30 @@ def build_rig_layer(
         _author_rig(parent_spec, dome, lights, parent, dome_mode, provenance, emission or {}, animation)
     else:
         _author_variants(parent_spec, dome, variants, default_variant, parent, dome_mode, emission or {})
+    _set_default_prim(layer, (stage_metadata or {}).get("defaultPrim"))
     return layer
 
 
-def _new_layer(dome_path: str, metadata, timing, extension: str) -> Sdf.Layer:
-    """An anonymous layer with the rig's documentation, metadata and the source's time rates."""
+def _new_layer(dome_path: str, metadata, stage_metadata, extension: str) -> Sdf.Layer:
+    """An anonymous layer with the rig's documentation, metadata and the source's stage metadata but defaultPrim."""
     layer = Sdf.Layer.CreateAnonymous(f"rig.{extension}")
     layer.documentation = f"DistantLight rig standing in for the dome <{dome_path}>, made by usdlightcut."
     set_metadata(layer, metadata or {})
-    for key, value in (timing or {}).items():
-        layer.pseudoRoot.SetInfo(key, value)
+    for key, value in (stage_metadata or {}).items():
+        if key != "defaultPrim":  # once the prims are authored: see _set_default_prim
+            layer.pseudoRoot.SetInfo(key, value)
     return layer
+
+
+def _set_default_prim(layer: Sdf.Layer, default_prim: str | None) -> None:
+    """The source's defaultPrim, where the rig authors that prim: naming a prim it lacks would be an error."""
+    if not default_prim:
+        return
+    # A defaultPrim is a root prim's name or, in recent USD, an absolute prim path.
+    root = Sdf.Path.absoluteRootPath
+    path = Sdf.Path(default_prim) if default_prim.startswith("/") else root.AppendChild(default_prim)
+    if layer.GetPrimAtPath(path):
+        layer.defaultPrim = default_prim
 
 
 def _author_variants(parent_spec: Sdf.PrimSpec, dome: Sdf.Path, variants, default_variant: str | None,

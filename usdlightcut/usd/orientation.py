@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 
-__all__ = ["light_orientation", "orientation_direction", "quaternion_matrix"]
+__all__ = ["light_orientation", "orientation_direction", "quaternion_matrix", "power_of_two_scaled"]
 
 
 def light_orientation(direction: np.ndarray) -> tuple[float, float, float, float]:
@@ -71,3 +71,24 @@ def quaternion_matrix(quaternion: tuple[float, float, float, float]) -> np.ndarr
             [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
         ]
     )
+
+
+def power_of_two_scaled(linear: np.ndarray) -> np.ndarray:
+    """
+    ``linear`` times the power of two that brings its largest entry into
+    [1, 2): exact (no bit of any entry changes but the exponent), so every
+    solve or decomposition of it is that of ``linear`` scaled exactly, and
+    a parent scaled by 1e-170 or 1e250 leaves no product to under- or
+    overflow. Directions do not depend on the scale.
+
+    Examples
+    --------
+    >>> power_of_two_scaled(np.eye(3) * 3e250).diagonal().tolist()
+    [1.0475261233949318, 1.0475261233949318, 1.0475261233949318]
+    >>> bool(np.all(power_of_two_scaled(np.eye(3) * 0.75) == np.eye(3) * 1.5))
+    True
+    """
+    largest = float(np.max(np.abs(linear)))
+    if not largest > 0 or not math.isfinite(largest):
+        return np.asarray(linear, np.float64)
+    return np.ldexp(np.asarray(linear, np.float64), -math.frexp(largest)[1] + 1)

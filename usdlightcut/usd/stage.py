@@ -81,7 +81,8 @@ def open_stage(path: str, warnings: list[str] | None = None) -> Usd.Stage:
         if warnings is not None:
             warnings.extend(_usd_warnings(printed))
         else:
-            sys.stderr.write("".join(line + "\n" for line in printed))
+            if sys.stderr is not None:  # closed (``2>&-``): nothing to tell
+                sys.stderr.write("".join(line + "\n" for line in printed))
     if stage is None:
         raise BadInputError(f"cannot open stage {path!r}")
     return stage
