@@ -39,7 +39,7 @@ from usdlightcut.evaluation import GLOSSY_ROUGHNESS
 from usdlightcut.options import ConvertOptions
 from usdlightcut.pipeline import evaluate_rig
 from usdlightcut.progress import Progress
-from usdlightcut.texture import BAD_TEXEL_POLICIES
+from usdlightcut.texture import BAD_TEXEL_POLICIES, PREFERRED_LAYERS
 from usdlightcut.version import __version__
 from usdlightcut.writers.maxscript import DEFAULT_RADIUS
 from usdlightcut.writers.preview import DEFAULT_WIDTH
@@ -111,7 +111,7 @@ def _add_input_arguments(group) -> None:
                        "clamp (+inf to the largest finite value), or refuse (error)")
     group.add_argument("--layer", metavar="NAME",
                        help="the EXR layer (or part) to read when the texture has several, e.g. beauty "
-                       "(default: the unprefixed RGB, else beauty, rgba, rgb, combined)")
+                       f"(default: the only one, else the unprefixed RGB, else {', '.join(PREFERRED_LAYERS)})")
 
 
 def _add_other_outputs(group) -> None:
