@@ -419,3 +419,21 @@ class TestClosedStreams:
         assert os.path.exists(tmp_path / "stage.lightcut.usda")
         bad = f'"{sys.executable}" -m usdlightcut "{tmp_path / "none.usda"}" -n 2 {closed}'
         assert subprocess.run(["bash", "-c", bad], timeout=120).returncode == 2
+
+
+def test_class_09_a_rig_light_with_a_nan_colour_temperature_is_one_line(tmp_path):
+    # The same class on the reading side: evaluate and diff read rigs through usd-core's blackbody too.
+    write_rgb_exr(tmp_path / "sky.exr", np.ones((8, 16, 3), np.float32))
+    path = make_dome_stage(tmp_path, "./sky.exr")
+    rig = convert(path, n=2).output_path
+    layer = Sdf.Layer.FindOrOpen(rig)
+    light = layer.GetPrimAtPath("/World/Sky_lightcut/light_000")
+    for name, type_name, value in (("inputs:enableColorTemperature", Sdf.ValueTypeNames.Bool, True),
+                                   ("inputs:colorTemperature", Sdf.ValueTypeNames.Float, float("nan"))):
+        Sdf.AttributeSpec(light, name, type_name).default = value
+    layer.Save()
+    for command in (["evaluate", path, rig, "--effects", "diffuse"], ["diff", rig, rig]):
+        process = subprocess.run([sys.executable, "-m", "usdlightcut", *command], capture_output=True, text=True,
+                                 timeout=120)
+        assert process.returncode == 2, (command, process.returncode, process.stderr)
+        assert process.stderr.count("\n") == 1 and "colorTemperature" in process.stderr

@@ -82,7 +82,10 @@ def _illuminance(light: UsdLux.LightAPI, angle: float, time: Usd.TimeCode) -> np
     value = float(_value(light.GetIntensityAttr(), time, 1.0)) * 2.0 ** float(_value(light.GetExposureAttr(), time, 0.0))
     rgb = value * np.array(_value(light.GetColorAttr(), time, (1.0, 1.0, 1.0)), np.float64)
     if _value(light.GetEnableColorTemperatureAttr(), time, False):
-        rgb = rgb * blackbody_rgb(float(_value(light.GetColorTemperatureAttr(), time, 6500.0)))
+        kelvin = float(_value(light.GetColorTemperatureAttr(), time, 6500.0))
+        if not math.isfinite(kelvin):  # usd-core's blackbody crashes the process on NaN
+            raise BadInputError(f"{light.GetPrim().GetPath()}: inputs:colorTemperature is {kelvin}; it must be finite")
+        rgb = rgb * blackbody_rgb(kelvin)
     if angle > 0 and not _value(light.GetNormalizeAttr(), time, False):
         # Not normalized: intensity is the disc's radiance L, and E⊥ = L · π·sin²(angle/2),
         # the disc's projected solid angle.
@@ -90,11 +93,11 @@ def _illuminance(light: UsdLux.LightAPI, angle: float, time: Usd.TimeCode) -> np
     return rgb
 
 
-def _read_one(prim: Usd.Prim, time: Usd.TimeCode, profile) -> ReadLight:
+def _read_one(prim: Usd.Prim, time: Usd.TimeCode, profile, transforms: UsdGeom.XformCache) -> ReadLight:
     light = UsdLux.LightAPI(prim)
     angle = float(_value(UsdLux.DistantLight(prim).GetAngleAttr(), time, 0.53))
     rgb = _illuminance(light, angle, time)
-    matrix = UsdGeom.Xformable(prim).ComputeLocalToWorldTransform(time)
+    matrix = transforms.GetLocalToWorldTransform(prim)
     z = np.array(matrix.TransformDir(Gf.Vec3d(0.0, 0.0, 1.0)))
     length = float(np.linalg.norm(z))
     if not (np.all(np.isfinite(rgb)) and np.all(rgb >= 0) and math.isfinite(angle) and length > 0
@@ -148,12 +151,13 @@ def read_distant_lights(stage: Usd.Stage, root: str | None = None, time: Usd.Tim
     if not start:
         return []
     read = []
+    transforms = UsdGeom.XformCache(time)  # the rig scope's transform composed once, not once per light
     for prim in Usd.PrimRange(start, _DRAWN):
         if not prim.IsA(UsdLux.DistantLight) or not prim.HasDefiningSpecifier():
             continue
         if UsdGeom.Imageable(prim).ComputeVisibility(time) == UsdGeom.Tokens.invisible:
             continue
-        read.append(_read_one(prim, time, profile))
+        read.append(_read_one(prim, time, profile, transforms))
     return read
 
 
