@@ -256,18 +256,24 @@ def print_case(case: Case) -> None:
     sys.stdout.flush()
 
 
-def write_results(cases: list[Case], loads: tuple, args, width: int) -> None:
-    cpu = next((line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name")),
-               platform.processor())
+def work_tree() -> str:
+    """The commit, and the tracked files changed in the work tree (other engineers share it)."""
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True)
     dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT,
-                           capture_output=True, text=True).stdout.strip()
+                           capture_output=True, text=True).stdout
+    changed = ", ".join(line[3:] for line in dirty.splitlines() if line.strip())
+    return commit.stdout.strip() + (f" with uncommitted changes to {changed}" if changed else "")
+
+
+def write_results(cases: list[Case], loads: tuple, trees: tuple, args, width: int) -> None:
+    with open("/proc/cpuinfo") as cpuinfo:
+        cpu = next((line.split(":", 1)[1].strip() for line in cpuinfo if line.startswith("model name")),
+                   platform.processor())
     lines = [
         "# Issue 15: whole conversions against the floor (`benchmarks/bench_default.py`)",
         "",
         f"- date: {datetime.datetime.now().astimezone():%Y-%m-%d %H:%M %Z}",
-        f"- commit: {commit.stdout.strip()}" + (
-            f" with uncommitted changes to {', '.join(line[3:] for line in dirty.splitlines())}" if dirty else ""),
+        f"- commit: {trees[0]}" + ("" if trees[1] == trees[0] else f" at the start; {trees[1]} at the end"),
         f"- machine: {platform.platform()}, {cpu}, {os.cpu_count()} cores",
         f"- load average (1, 5, 15 min): {' '.join(f'{v:.2f}' for v in loads[0])} at the start, "
         f"{' '.join(f'{v:.2f}' for v in loads[1])} at the end",
@@ -288,8 +294,8 @@ def write_results(cases: list[Case], loads: tuple, args, width: int) -> None:
     lines += ["", "The tool's step timings (`--json` `timings`) of each case's median run, in seconds:", ""]
     for case in cases:
         if case.steps or case.note:
-            lines.append(f"- {case.name}: " + ", ".join(f"{step} {seconds:.2f}" for step, seconds in case.steps)
-                         + (f". {case.note}" if case.note else ""))
+            parts = [", ".join(f"{step} {seconds:.2f}" for step, seconds in case.steps), case.note]
+            lines.append(f"- {case.name}: " + ". ".join(part for part in parts if part))
     os.makedirs(os.path.dirname(RESULTS), exist_ok=True)
     with open(RESULTS, "w") as out:
         out.write("\n".join(lines) + "\n")
@@ -306,7 +312,7 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     args.repeat = args.repeat or (1 if args.quick else 3)
     width = 1024 if args.quick else 4096
-    loads_at_start = os.getloadavg()
+    loads_at_start, tree_at_start = os.getloadavg(), work_tree()
     print(f"load average at start {' '.join(f'{v:.2f}' for v in loads_at_start)} ({os.cpu_count()} cores); "
           f"median of {args.repeat}; sky maps {width}x{width // 2}")
     print(f"{'case':<44}{'seconds':>9}{'floor':>8}{'ratio':>8}  {'target':<11}{'':<6}{'load':>5}")
@@ -407,7 +413,7 @@ def main(argv=None) -> int:
     loads_at_end = os.getloadavg()
     print(f"load average at end {' '.join(f'{v:.2f}' for v in loads_at_end)}")
     if args.write_results:
-        write_results(cases, (loads_at_start, loads_at_end), args, width)
+        write_results(cases, (loads_at_start, loads_at_end), (tree_at_start, work_tree()), args, width)
     return 0
 
 
