@@ -36,6 +36,7 @@ __all__ = [
     "default_time",
     "dome_inputs_hash",
     "blackbody_rgb",
+    "value_at",
     "SUPPORTED_FORMATS",
 ]
 
@@ -255,13 +256,17 @@ def read_dome(stage: Usd.Stage, dome_path: str | None = None, time: float | None
     )
 
 
+def value_at(attribute: Usd.Attribute, time: Usd.TimeCode, fallback):
+    """The attribute's value at ``time``; ``fallback`` where it has none (blocked, or unauthored without a schema fallback)."""
+    found = attribute.Get(time)
+    return fallback if found is None else found
+
+
 def _read_emission(light: UsdLux.LightAPI, bare: Usd.Stage, time: Usd.TimeCode) -> dict:
     """The dome's emission inputs at ``time``: intensity, exposure, colour, temperature (None when off), multipliers."""
 
     def value(attribute, fallback):
-        # A blocked or unauthored input without a schema fallback.
-        found = attribute.Get(time)
-        return fallback if found is None else found
+        return value_at(attribute, time, fallback)
 
     temperature = None
     if value(light.GetEnableColorTemperatureAttr(), False):

@@ -30,7 +30,7 @@ from pxr import Gf, Sdf, Usd, UsdGeom, UsdLux
 
 from usdlightcut.core.rig import DistantLight, Region
 from usdlightcut.errors import BadInputError
-from usdlightcut.usd.dome import blackbody_rgb
+from usdlightcut.usd.dome import blackbody_rgb, value_at
 
 __all__ = ["ReadLight", "read_distant_lights", "dome_share"]
 
@@ -71,22 +71,16 @@ def _scaled(light: DistantLight, factor: float) -> DistantLight:
     return DistantLight(light.direction, light.illuminance * factor, light.angle, light.region, 0.0)
 
 
-def _value(attribute: Usd.Attribute, time: Usd.TimeCode, fallback):
-    """The attribute's value at ``time``, ``fallback`` where it has none (not authored, no schema fallback)."""
-    value = attribute.Get(time)
-    return fallback if value is None else value
-
-
 def _illuminance(light: UsdLux.LightAPI, angle: float, time: Usd.TimeCode) -> np.ndarray:
     """E⊥ (RGB) of a DistantLight of cone ``angle`` by the UsdLux specification."""
-    value = float(_value(light.GetIntensityAttr(), time, 1.0)) * 2.0 ** float(_value(light.GetExposureAttr(), time, 0.0))
-    rgb = value * np.array(_value(light.GetColorAttr(), time, (1.0, 1.0, 1.0)), np.float64)
-    if _value(light.GetEnableColorTemperatureAttr(), time, False):
-        kelvin = float(_value(light.GetColorTemperatureAttr(), time, 6500.0))
+    value = float(value_at(light.GetIntensityAttr(), time, 1.0)) * 2.0 ** float(value_at(light.GetExposureAttr(), time, 0.0))
+    rgb = value * np.array(value_at(light.GetColorAttr(), time, (1.0, 1.0, 1.0)), np.float64)
+    if value_at(light.GetEnableColorTemperatureAttr(), time, False):
+        kelvin = float(value_at(light.GetColorTemperatureAttr(), time, 6500.0))
         if not math.isfinite(kelvin):  # usd-core's blackbody crashes the process on NaN
             raise BadInputError(f"{light.GetPrim().GetPath()}: inputs:colorTemperature is {kelvin}; it must be finite")
         rgb = rgb * blackbody_rgb(kelvin)
-    if angle > 0 and not _value(light.GetNormalizeAttr(), time, False):
+    if angle > 0 and not value_at(light.GetNormalizeAttr(), time, False):
         # Not normalized: intensity is the disc's radiance L, and E⊥ = L · π·sin²(angle/2),
         # the disc's projected solid angle.
         rgb = rgb * math.pi * math.sin(math.radians(min(angle, 180.0)) / 2.0) ** 2
@@ -95,7 +89,7 @@ def _illuminance(light: UsdLux.LightAPI, angle: float, time: Usd.TimeCode) -> np
 
 def _read_one(prim: Usd.Prim, time: Usd.TimeCode, profile, transforms: UsdGeom.XformCache) -> ReadLight:
     light = UsdLux.LightAPI(prim)
-    angle = float(_value(UsdLux.DistantLight(prim).GetAngleAttr(), time, 0.53))
+    angle = float(value_at(UsdLux.DistantLight(prim).GetAngleAttr(), time, 0.53))
     rgb = _illuminance(light, angle, time)
     matrix = transforms.GetLocalToWorldTransform(prim)
     z = np.array(matrix.TransformDir(Gf.Vec3d(0.0, 0.0, 1.0)))
@@ -111,8 +105,8 @@ def _read_one(prim: Usd.Prim, time: Usd.TimeCode, profile, transforms: UsdGeom.X
     return ReadLight(
         path=str(prim.GetPath()),
         light=DistantLight(z / length, rgb, angle, _WHOLE_MAP, 0.0),
-        diffuse=float(_value(light.GetDiffuseAttr(), time, 1.0)),
-        specular=float(_value(light.GetSpecularAttr(), time, 1.0)),
+        diffuse=float(value_at(light.GetDiffuseAttr(), time, 1.0)),
+        specular=float(value_at(light.GetSpecularAttr(), time, 1.0)),
     )
 
 
@@ -174,4 +168,4 @@ def dome_share(stage: Usd.Stage, dome_path: str, time: Usd.TimeCode, profile=Non
     if profile is not None and not profile.dome_multipliers:
         return 1.0, 1.0
     light = UsdLux.LightAPI(prim)
-    return float(_value(light.GetDiffuseAttr(), time, 1.0)), float(_value(light.GetSpecularAttr(), time, 1.0))
+    return float(value_at(light.GetDiffuseAttr(), time, 1.0)), float(value_at(light.GetSpecularAttr(), time, 1.0))
