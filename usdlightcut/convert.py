@@ -30,6 +30,7 @@ from usdlightcut.errors import BadInputError
 from usdlightcut.options import ConvertOptions
 from usdlightcut.outputs import RigRecord, check_outputs, write_outputs
 from usdlightcut.progress import Progress
+from usdlightcut.texture.hygiene import BAD_KINDS
 from usdlightcut.usd.layer import rig_scope_path, source_stage_metadata
 from usdlightcut.usd.scene import SceneEffects, analyse_scene
 from usdlightcut.usd.dome import DomeSource, read_dome
@@ -111,7 +112,7 @@ def _bad_texel_warning(counts: dict, policy: str) -> list[str]:
     """What became of the texture's NaN, infinite and negative texels, in words, if it had any."""
     if not counts.get("any"):
         return []
-    kinds = ", ".join(f"{counts[kind]} {kind}" for kind in ("nan", "posinf", "neginf", "negative") if counts.get(kind))
+    kinds = ", ".join(f"{counts[kind]} {kind}" for kind in BAD_KINDS if counts.get(kind))
     rule = "set to 0" if policy == "zero" else "clamped (+inf to the largest finite value, the rest to 0)"
     return [f"{counts['any']} bad texel(s) ({kinds}) {rule}; see --bad-texels"]
 
