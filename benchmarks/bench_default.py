@@ -19,8 +19,8 @@ The cases (targets from issue 15, printed beside each ratio):
     ground, ``-n 64``: ≤ 1.3× its floor;
 2.  ``samples/product_shot`` (copied) lit by a 4096×2048 sun + sky + ground
     (half float, ZIP), the defaults (``-n auto``): ≤ 2×;
-3.  the same with a warm dome cache: ≤ 1.2×; "n/a" while conversions leave
-    nothing in ``USDLIGHTCUT_CACHE``;
+3.  the same with a warm dome cache (the folder a cold run of case 2
+    filled): ≤ 1.2×;
 4.  (``--16k`` only: minutes and ~4 GiB) a 16384×8192 map, the defaults:
     ≤ 1.5×, and the child's peak RSS (``os.wait4``) ≤ 3× the decoded float32
     image (16384·8192·3·4 bytes);
@@ -229,8 +229,10 @@ def budget_note(run: Run) -> str:
     if not budget:
         return ""
     errors = ", ".join(f"{effect} {100 * error:.3g} %" for effect, error in budget["errors"].items())
+    cached = {"choice": "; the choice from the dome cache", "truth": "; the truth from the dome cache"}.get(
+        budget.get("cache"), "")
     return (f"N = {budget['n']}, {len(budget['steps'])} N tried "
-            f"({' '.join(str(step['n']) for step in budget['steps'])}); {errors}")
+            f"({' '.join(str(step['n']) for step in budget['steps'])}){cached}; {errors}")
 
 
 def conversion_case(case: Case, stage: str, arguments: list[str], floor: float, repeat: int, cache) -> Run:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import os
+import sys
 
 import numpy as np
 import OpenEXR
@@ -14,6 +15,19 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SAMPLES = os.path.join(REPO, "samples")
 SAMPLE_NAMES = ["courtyard", "studio", "sunset", "sun_sky", "softbox_studio", "turntable", "product_shot", "interior"]
 
+
+
+@pytest.fixture(autouse=True, scope="session")
+def private_dome_cache(tmp_path_factory):
+    """The suite never reads or writes the user's dome cache; the processes it starts inherit this one."""
+    folder = tmp_path_factory.mktemp("usdlightcut-cache")
+    previous = os.environ.get("USDLIGHTCUT_CACHE")
+    os.environ["USDLIGHTCUT_CACHE"] = str(folder)
+    yield folder
+    if previous is None:
+        os.environ.pop("USDLIGHTCUT_CACHE", None)
+    else:
+        os.environ["USDLIGHTCUT_CACHE"] = previous
 
 # --- Reference formulas, written from the conventions (not from the package) ---
 
@@ -116,6 +130,89 @@ def make_dome_stage(folder, texture=None, *, name="stage.usda", dome_path="/Worl
         UsdLux.DomeLight.Define(stage, other)
     stage.GetRootLayer().Save()
     return path
+
+
+# --- The command line, in this process ---
+
+@pytest.fixture
+def cli(capfd):
+    """
+    ``cli(*args, cwd=None)``: ``usdlightcut ARGS`` run by :func:`usdlightcut.cli.main`
+    in this process, as a :class:`subprocess.CompletedProcess` (``returncode``,
+    ``stdout``, ``stderr``), so that a test written against a subprocess reads
+    the same. As in the process the command is, ``sys.stdout`` and
+    ``sys.stderr`` write to file descriptors 1 and 2 meanwhile (not to pytest's
+    objects), and ``capfd`` captures those descriptors: what USD's C++ or a
+    binding prints is where it would be in a subprocess. A usage error or
+    ``--help`` (argparse's ``SystemExit``) is its exit code.
+
+    What only a process shows (the installed console script, a crash of
+    usd-core, a hang, signals, closed streams, a fresh interpreter) stays in
+    the tests that run a subprocess.
+    """
+    import subprocess
+
+    from usdlightcut.cli import main
+
+    def run(*args, cwd=None):
+        argv = [str(arg) for arg in args]
+        capfd.readouterr()  # what the test printed before is not the command's
+        before = os.getcwd(), sys.stdout, sys.stderr
+        sys.stdout = open(1, "w", encoding="utf-8", closefd=False)
+        sys.stderr = open(2, "w", encoding="utf-8", errors="backslashreplace", closefd=False)
+        try:
+            if cwd is not None:
+                os.chdir(cwd)
+            try:
+                code = main(argv)
+            except SystemExit as exit_:
+                code = exit_.code
+            if code is None:
+                code = 0
+            elif not isinstance(code, int):  # sys.exit("message"): the message on stderr, exit 1
+                print(code, file=sys.stderr)
+                code = 1
+        finally:
+            ours = sys.stdout, sys.stderr
+            os.chdir(before[0])
+            sys.stdout, sys.stderr = before[1], before[2]
+            for stream in ours:
+                stream.close()  # flushed; the descriptors stay open (closefd=False)
+        captured = capfd.readouterr()
+        return subprocess.CompletedProcess(["usdlightcut", *argv], code, captured.out, captured.err)
+
+    return run
+
+
+# --- The outside referee on the committed rigs ---
+
+#: The shared referee, beside this checkout; the tests that run it are skipped without it.
+REFEREE = os.path.join(REPO, "..", "shared", "tools", "check_rig.py")
+
+
+@pytest.fixture(scope="session")
+def golden_referee():
+    """
+    ``golden_referee(name)``: the outside referee's JSON report on ``samples/NAME``'s
+    committed rig, run once per sample for the whole session (in a process of its
+    own, as it is meant to be run), whichever tests read it.
+    """
+    import json
+    import subprocess
+
+    reports = {}
+
+    def report(name: str) -> dict:
+        if name not in reports:
+            folder = os.path.join(SAMPLES, name)
+            process = subprocess.run([sys.executable, REFEREE, os.path.join(folder, "stage.usda"),
+                                      os.path.join(folder, "stage.lightcut.usda"), "--json"],
+                                     capture_output=True, text=True)
+            assert process.returncode == 0, process.stderr
+            reports[name] = json.loads(process.stdout.splitlines()[0])
+        return dict(reports[name])
+
+    return report
 
 
 @pytest.fixture

@@ -17,7 +17,9 @@ from conftest import make_dome_stage, write_exr, write_rgb_exr
 
 
 def run(*args):
-    return subprocess.run([sys.executable, "-m", "usdlightcut", *map(str, args)], capture_output=True, text=True)
+    """``usdlightcut ARGS`` in a process of its own (for the cases that could crash or hang the process)."""
+    return subprocess.run([sys.executable, "-m", "usdlightcut", *map(str, args)], capture_output=True, text=True,
+                          timeout=120)
 
 
 def snapshot(folder):
@@ -272,14 +274,20 @@ def sys_is_writable() -> bool:
 
 CASES = [value for name, value in sorted(globals().items()) if name.startswith("case_")]
 
+#: The cases run in a process of their own: a regression there would take the test run down with it
+#: (usd-core's blackbody function crashes the process on NaN; reading a FIFO waits for ever).
+#: The others run the command in this process (conftest's ``cli``: main(argv), output captured at the
+#: file descriptors), which proves the same exit code, line and files.
+IN_A_PROCESS = (case_nan_colour_temperature, case_texture_is_a_fifo)
+
 
 @pytest.mark.parametrize("case", CASES, ids=lambda c: c.__name__[5:])
-def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, case):
+def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, case, cli):
     argv, fragment = case(str(tmp_path))
     if case is case_output_directory_unwritable and sys_is_writable():
         pytest.skip("/sys takes new files here")
     before = snapshot(tmp_path)
-    process = run(*argv)
+    process = run(*argv) if case in IN_A_PROCESS else cli(*argv)
     assert process.returncode == 2, (process.returncode, process.stderr)
     lines = process.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("usdlightcut: error: "), process.stderr
@@ -289,18 +297,18 @@ def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, case):
 
 
 class TestValidEdgeInputs:
-    def test_constant_dome_without_texture(self, tmp_path):
+    def test_constant_dome_without_texture(self, cli, tmp_path):
         path = make_dome_stage(tmp_path, None, color=(1.0, 0.5, 0.25))
-        process = run(path, "-n", 16)
+        process = cli(path, "-n", 16)
         assert process.returncode == 0, process.stderr
         assert open(tmp_path / "stage.lightcut.usda").read().count("def DistantLight") == 16
 
-    def test_texture_path_with_spaces_and_unicode(self, tmp_path):
+    def test_texture_path_with_spaces_and_unicode(self, cli, tmp_path):
         folder = tmp_path / "cour intérieure"
         folder.mkdir()
         write_rgb_exr(folder / "ciel d'été ☀.exr", good_map())
         path = make_dome_stage(folder, "./ciel d'été ☀.exr", name="scène.usda")
-        process = run(path, "-n", 4)
+        process = cli(path, "-n", 4)
         assert process.returncode == 0, process.stderr
         text = open(folder / "scène.lightcut.usda", encoding="utf-8").read()
         assert "ciel d'été ☀.exr" in text and text.count("def DistantLight") == 4

@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import json
 import os
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -58,10 +56,6 @@ def scene_stage(folder, *, material=None, ground=False, camera=False, name="stag
     return path
 
 
-def run(*arguments):
-    return subprocess.run([sys.executable, "-m", "usdlightcut", *map(str, arguments)], capture_output=True, text=True)
-
-
 CLAY = {"roughness": 1.0}
 ROUGH_GLOSS = {"roughness": 0.75}
 CHROME = {"roughness": 0.02, "metallic": 1.0}
@@ -102,7 +96,8 @@ class TestOnlyTheEffectsPresentAreSimulated:
             return original(rgb, normals, views, alpha, **kwargs)
 
         monkeypatch.setattr(evaluate.glossy, "environment_glossy", spy)
-        convert(scene_stage(tmp_path, material=ROUGH_GLOSS), n="auto", tolerance=0.2)
+        # (no dome cache: the truth is computed here, not read back from another test's conversion)
+        convert(scene_stage(tmp_path, material=ROUGH_GLOSS), n="auto", tolerance=0.2, cache=False)
         assert set(seen) == {0.5625}  # α = r² for r = 0.75
 
     def test_occluders_add_the_shadow_effect(self, tmp_path):
@@ -143,15 +138,15 @@ class TestDomeMode:
         rough = convert(scene_stage(tmp_path / "b", material={"roughness": 0.8}), n=8)
         assert smooth.plan.dome_mode == "hybrid" and rough.plan.dome_mode == "replace"
 
-    def test_the_command_line_says_which_part_carries_what(self, tmp_path):
+    def test_the_command_line_says_which_part_carries_what(self, cli, tmp_path):
         stage = scene_stage(tmp_path, material=CHROME, ground=True, camera=True)
-        process = run(stage, "--tolerance", "5%")
+        process = cli(stage, "--tolerance", "5%")
         assert process.returncode == 0, process.stderr
         out = process.stdout
         assert "dome mode hybrid: near-mirror" in out
         assert "the lights carry diffuse, shadows; the dome keeps specular, background" in out
         assert "meets the tolerance 5%: diffuse" in out
-        process = run(stage, "--tolerance", "5%", "--dome-mode", "replace", "--json", "-o", tmp_path / "r.usda")
+        process = cli(stage, "--tolerance", "5%", "--dome-mode", "replace", "--json", "-o", tmp_path / "r.usda")
         report = json.loads(process.stdout)
         assert report["plan"]["domeMode"] == "replace" and report["plan"]["reason"] == "--dome-mode replace"
 
@@ -177,12 +172,18 @@ class TestAutomaticN:
         assert automatic.n in AUTO_LADDER and len(automatic.lights) == len(fixed.lights)
         for a, b in zip(automatic.lights, fixed.lights):
             assert np.array_equal(a.direction, b.direction) and np.array_equal(a.illuminance, b.illuminance)
-        # Every N tried before the chosen one misses the tolerance.
-        steps = automatic.budget["steps"]
-        assert [step["n"] for step in steps] == list(AUTO_LADDER[: len(steps)]) and steps[-1]["n"] == automatic.n
+        # The search brackets N: the chosen N meets the tolerance, the N below it on the ladder was tried
+        # and misses it, and every N tried below the chosen one misses it too.
+        steps = {step["n"]: step for step in automatic.budget["steps"]}
         margin = automatic.budget["evaluatorError"]
-        for step in steps[:-1]:
-            assert max(error + margin[effect.split(" ")[0]] for effect, error in step["errors"].items()) > 0.02
+
+        def bound(step):
+            return max(error + margin[effect.split(" ")[0]] * (1 + error) for effect, error in step["errors"].items())
+
+        below = AUTO_LADDER[AUTO_LADDER.index(automatic.n) - 1]
+        assert automatic.n in steps and bound(steps[automatic.n]) <= 0.02 and below in steps
+        assert all(bound(step) > 0.02 for n, step in steps.items() if n < automatic.n)
+        assert len(steps) < AUTO_LADDER.index(automatic.n) + 1, "bracketing tries fewer N than walking"
 
     def test_an_unreachable_tolerance_warns_and_keeps_the_best(self, tmp_path):
         conversion = convert(scene_stage(tmp_path, material=CLAY, ground=True), tolerance=1e-6, max_n=8)
@@ -204,8 +205,8 @@ class TestAutomaticN:
         (("--tolerance", "lots"), "a fraction like 0.02"),
         (("-n", "many"), "takes a whole number >= 1 or auto"),
     ])
-    def test_bad_budget_options_are_one_line(self, tmp_path, arguments, message):
-        process = run(scene_stage(tmp_path, material=CLAY), *arguments)
+    def test_bad_budget_options_are_one_line(self, cli, tmp_path, arguments, message):
+        process = cli(scene_stage(tmp_path, material=CLAY), *arguments)
         assert process.returncode == 2 and message in process.stderr
         assert len(process.stderr.strip().splitlines()) == 1 and not (tmp_path / "stage.lightcut.usda").exists()
 
@@ -287,13 +288,13 @@ class TestReviewFindings:
         assert publish(stage, n="auto").action == "unchanged"
         assert publish(stage).action == "unchanged"
 
-    def test_a_missed_tolerance_is_recorded_and_strict_fails(self, tmp_path):
+    def test_a_missed_tolerance_is_recorded_and_strict_fails(self, cli, tmp_path):
         stage = scene_stage(tmp_path, material=CLAY, ground=True)
-        process = run(stage, "--tolerance", "0.1%", "--max-n", "4", "--strict")
+        process = cli(stage, "--tolerance", "0.1%", "--max-n", "4", "--strict")
         assert process.returncode == 5 and "no N up to 4 meets the tolerance 0.1%" in process.stderr
         recorded = read_provenance(stage.replace(".usda", ".lightcut.usda"))
         assert recorded["toleranceMet"] is False and recorded["maxN"] == 4 and recorded["n"] <= 4
-        assert run(stage, "--tolerance", "50%", "--strict", "-q", "--force").returncode == 0
+        assert cli(stage, "--tolerance", "50%", "--strict", "-q", "--force").returncode == 0
 
     def test_variants_with_an_automatic_n_hold_the_chosen_rig(self, tmp_path):
         stage = scene_stage(tmp_path, material=CLAY)

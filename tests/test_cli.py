@@ -4,6 +4,7 @@ import hashlib
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 
@@ -19,11 +20,24 @@ from conftest import make_dome_stage, write_rgb_exr
 
 
 def run(*args, cwd=None):
-    """Run the installed command the way a user does."""
+    """Run the command the way a user does, in a process of its own: ``python -m usdlightcut``."""
     return subprocess.run(
         [sys.executable, "-m", "usdlightcut", *map(str, args)],
         capture_output=True, text=True, cwd=cwd,
     )
+
+
+def installed_command() -> str:
+    """The ``usdlightcut`` console script pip installed beside this Python (else the one on PATH)."""
+    beside = os.path.join(os.path.dirname(sys.executable), "usdlightcut")
+    found = beside if os.path.isfile(beside) else shutil.which("usdlightcut")
+    assert found, "the usdlightcut console script is not installed"
+    return found
+
+
+# Most tests run the command in this process (the `cli` fixture of conftest.py: main(argv), its
+# exit code, stdout and stderr captured at the file descriptors); those that are about the process
+# itself (the installed script, argparse's exit in a real interpreter) run it as a user does.
 
 
 def digest(path):
@@ -48,7 +62,8 @@ def assert_one_line_error(process, *fragments):
 
 class TestSuccess:
     def test_default_output_and_summary(self, sky_stage, tmp_path):
-        process = run(sky_stage)
+        # The installed console script, as a user types it, with the default -n auto.
+        process = subprocess.run([installed_command(), sky_stage], capture_output=True, text=True)
         assert process.returncode == 0, process.stderr
         assert os.path.exists(tmp_path / "stage.lightcut.usda")
         # The default N is automatic: the smallest that meets the default tolerance.
@@ -56,24 +71,24 @@ class TestSuccess:
         assert f"{n} DistantLights" in process.stdout and "energy captured 1.000000000" in process.stdout
         assert "time:" in process.stdout and process.stderr == ""
 
-    def test_options(self, sky_stage, tmp_path):
+    def test_options(self, cli, sky_stage, tmp_path):
         out = tmp_path / "rig.usda"
-        process = run(sky_stage, "-n", 12, "-o", out, "--dome", "/World/Sky", "--angle", 0, "--keep-dome", "-q")
+        process = cli(sky_stage, "-n", 12, "-o", out, "--dome", "/World/Sky", "--angle", 0, "--keep-dome", "-q")
         assert process.returncode == 0 and process.stdout == ""
         text = out.read_text()
         assert text.count("def DistantLight") == 12 and "inputs:diffuse" not in text
         assert "float inputs:angle = 0\n" in text
 
-    def test_json(self, sky_stage, tmp_path):
-        process = run(sky_stage, "-n", 5, "--json", "--sublayer")
+    def test_json(self, cli, sky_stage, tmp_path):
+        process = cli(sky_stage, "-n", 5, "--json", "--sublayer")
         report = json.loads(process.stdout)
         assert report["lights"] == 5 and report["n"] == 5 and report["dome"] == "/World/Sky"
         assert abs(report["energyCaptured"] - 1) < 1e-12
         assert set(report["timings"]) >= {"stage", "texture", "cut", "write"}
         assert os.path.exists(report["wrapper"])
 
-    def test_secondary_outputs(self, sky_stage, tmp_path):
-        process = run(sky_stage, "-n", 6, "--maxscript", tmp_path / "r.ms", "--radius", 50, "--multiplier", 2,
+    def test_secondary_outputs(self, cli, sky_stage, tmp_path):
+        process = cli(sky_stage, "-n", 6, "--maxscript", tmp_path / "r.ms", "--radius", 50, "--multiplier", 2,
                       "--write-json", tmp_path / "r.json", "--preview", tmp_path / "r.png", "--preview-width", 16,
                       "--steps")
         assert process.returncode == 0, process.stderr
@@ -82,9 +97,9 @@ class TestSuccess:
         assert all((tmp_path / f"r_iter{k}.png").exists() for k in (2, 4, 6, 8))
         assert "also wrote" in process.stdout and process.stderr == ""
 
-    def test_input_is_untouched(self, sky_stage, tmp_path):
+    def test_input_is_untouched(self, cli, sky_stage, tmp_path):
         before = {name: digest(tmp_path / name) for name in ("stage.usda", "sky.exr")}
-        assert run(sky_stage, "--sublayer").returncode == 0
+        assert cli(sky_stage, "--sublayer").returncode == 0
         assert {name: digest(tmp_path / name) for name in before} == before
 
     def test_main_returns_int(self, sky_stage):
@@ -94,24 +109,24 @@ class TestSuccess:
 class TestFlagsBeforeTheStage:
     """Issue 20 item 6: a flag before STAGE must not take STAGE as its value."""
 
-    def test_sublayer_then_stage(self, sky_stage, tmp_path):
-        process = run("--sublayer", sky_stage, "-n", 4)
+    def test_sublayer_then_stage(self, cli, sky_stage, tmp_path):
+        process = cli("--sublayer", sky_stage, "-n", 4)
         assert process.returncode == 0, process.stderr
         assert (tmp_path / "stage.lit.usda").exists() and "wrapper stage" in process.stdout
 
-    def test_report_then_stage(self, sky_stage):
-        process = run("--report", sky_stage, "-n", 4)
+    def test_report_then_stage(self, cli, sky_stage):
+        process = cli("--report", sky_stage, "-n", 4)
         assert process.returncode == 0, process.stderr
         assert "diffuse" in process.stdout and "relRMS" in process.stdout
 
-    def test_wrapper_names_the_wrapper(self, sky_stage, tmp_path):
-        process = run("--wrapper", tmp_path / "lit.usda", sky_stage, "-n", 4, "--json")
+    def test_wrapper_names_the_wrapper(self, cli, sky_stage, tmp_path):
+        process = cli("--wrapper", tmp_path / "lit.usda", sky_stage, "-n", 4, "--json")
         assert process.returncode == 0, process.stderr
         assert json.loads(process.stdout)["wrapper"] == str(tmp_path / "lit.usda")
         assert not (tmp_path / "stage.lit.usda").exists()
 
-    def test_report_effects_measure_only_those(self, sky_stage):
-        process = run("--report-effects", "shadow", sky_stage, "-n", 4, "--json")
+    def test_report_effects_measure_only_those(self, cli, sky_stage):
+        process = cli("--report-effects", "shadow", sky_stage, "-n", 4, "--json")
         assert process.returncode == 0, process.stderr
         evaluation = json.loads(process.stdout)["evaluation"]
         assert "shadow" in evaluation and "diffuse" not in evaluation and "glossy" not in evaluation
@@ -121,8 +136,8 @@ class TestFlagsBeforeTheStage:
         options = conversion_options(arguments)
         assert options == ConvertOptions(sublayer="lit.usda", preview_width=options.preview_width)
 
-    def test_convert_is_the_default_command(self, sky_stage, tmp_path):
-        process = run("convert", sky_stage, "-n", 3, "-o", tmp_path / "rig.usda", "-q")
+    def test_convert_is_the_default_command(self, cli, sky_stage, tmp_path):
+        process = cli("convert", sky_stage, "-n", 3, "-o", tmp_path / "rig.usda", "-q")
         assert process.returncode == 0 and process.stdout == "", process.stderr
         assert (tmp_path / "rig.usda").read_text().count("def DistantLight") == 3
 
@@ -166,76 +181,76 @@ class TestHelp:
         text = " ".join(help_of(capsys, "diff").split())
         assert "Exit 0 within tolerance, 1 beyond, 2 bad input, 4 internal error" in text
 
-    def test_bad_n_says_auto(self):
-        assert_one_line_error(run("stage.usda", "-n", "abc"), "-n", "auto", "'abc'")
+    def test_bad_n_says_auto(self, cli):
+        assert_one_line_error(cli("stage.usda", "-n", "abc"), "-n", "auto", "'abc'")
 
-    def test_an_unknown_option_names_its_command(self, tmp_path):
-        process = run("check", tmp_path / "stage.usda", "--bogus")
+    def test_an_unknown_option_names_its_command(self, cli, tmp_path):
+        process = cli("check", tmp_path / "stage.usda", "--bogus")
         assert process.returncode == 2 and process.stderr.startswith("usdlightcut check: error: ")
         assert "--bogus" in process.stderr and process.stderr.count("\n") == 1
 
 
 class TestBadInput:
-    def test_no_dome(self, tmp_path):
+    def test_no_dome(self, cli, tmp_path):
         path = tmp_path / "nodome.usda"
         path.write_text('#usda 1.0\ndef Xform "World" {}\n')
-        assert_one_line_error(run(path), "no DomeLight")
+        assert_one_line_error(cli(path), "no DomeLight")
 
-    def test_two_domes(self, tmp_path):
+    def test_two_domes(self, cli, tmp_path):
         path = make_dome_stage(tmp_path, extra_domes=["/World/Fill"])
-        assert_one_line_error(run(path), "2 domes", "/World/Sky", "/World/Fill", "--dome")
+        assert_one_line_error(cli(path), "2 domes", "/World/Sky", "/World/Fill", "--dome")
 
-    def test_wrong_dome_path(self, sky_stage):
-        assert_one_line_error(run(sky_stage, "--dome", "/World/Nope"), "/World/Nope", "/World/Sky")
+    def test_wrong_dome_path(self, cli, sky_stage):
+        assert_one_line_error(cli(sky_stage, "--dome", "/World/Nope"), "/World/Nope", "/World/Sky")
 
-    def test_missing_texture_file(self, tmp_path):
+    def test_missing_texture_file(self, cli, tmp_path):
         path = make_dome_stage(tmp_path, "./gone.exr")
-        assert_one_line_error(run(path), "gone.exr", "not found")
+        assert_one_line_error(cli(path), "gone.exr", "not found")
         assert not os.path.exists(tmp_path / "stage.lightcut.usda")
 
-    def test_unreadable_texture(self, tmp_path):
+    def test_unreadable_texture(self, cli, tmp_path):
         (tmp_path / "sky.exr").write_bytes(b"\x76\x2f\x31\x01" + b"\0garbage" * 50)
         path = make_dome_stage(tmp_path, "./sky.exr")
-        assert_one_line_error(run(path), "sky.exr")
+        assert_one_line_error(cli(path), "sky.exr")
         assert not os.path.exists(tmp_path / "stage.lightcut.usda")
 
-    def test_truncated_texture(self, tmp_path):
+    def test_truncated_texture(self, cli, tmp_path):
         full = write_rgb_exr(tmp_path / "full.exr", np.random.default_rng(0).random((64, 128, 3)).astype(np.float32))
         data = open(full, "rb").read()
         (tmp_path / "sky.exr").write_bytes(data[: len(data) // 2])
         path = make_dome_stage(tmp_path, "./sky.exr")
-        assert_one_line_error(run(path), "sky.exr")
+        assert_one_line_error(cli(path), "sky.exr")
 
     @pytest.mark.skipif(hasattr(os, "geteuid") and os.geteuid() == 0, reason="root reads any file")
-    def test_permission_denied_texture(self, tmp_path):
+    def test_permission_denied_texture(self, cli, tmp_path):
         write_rgb_exr(tmp_path / "sky.exr", np.ones((4, 8, 3), np.float32))
         os.chmod(tmp_path / "sky.exr", 0)
         path = make_dome_stage(tmp_path, "./sky.exr")
-        assert_one_line_error(run(path), "not readable")
+        assert_one_line_error(cli(path), "not readable")
 
-    def test_unreadable_stage(self, tmp_path):
+    def test_unreadable_stage(self, cli, tmp_path):
         path = tmp_path / "broken.usda"
         path.write_text("#usda 1.0\ndef Xform {{{ oops\n")
-        assert_one_line_error(run(path), "cannot open stage", "broken.usda")
+        assert_one_line_error(cli(path), "cannot open stage", "broken.usda")
 
-    def test_missing_stage(self, tmp_path):
-        assert_one_line_error(run(tmp_path / "nope.usda"), "does not exist")
+    def test_missing_stage(self, cli, tmp_path):
+        assert_one_line_error(cli(tmp_path / "nope.usda"), "does not exist")
 
-    def test_stage_is_a_directory(self, tmp_path):
-        assert_one_line_error(run(tmp_path), "directory")
+    def test_stage_is_a_directory(self, cli, tmp_path):
+        assert_one_line_error(cli(tmp_path), "directory")
 
-    def test_foreign_output_is_not_clobbered(self, sky_stage, tmp_path):
+    def test_foreign_output_is_not_clobbered(self, cli, sky_stage, tmp_path):
         out = tmp_path / "notes.usda"
         out.write_text("#usda 1.0\n# someone's work\n")
-        assert_one_line_error(run(sky_stage, "-o", out), "--force")
+        assert_one_line_error(cli(sky_stage, "-o", out), "--force")
         assert out.read_text() == "#usda 1.0\n# someone's work\n"
-        assert run(sky_stage, "-o", out, "--force").returncode == 0
+        assert cli(sky_stage, "-o", out, "--force").returncode == 0
 
-    def test_output_directory_missing(self, sky_stage, tmp_path):
-        assert_one_line_error(run(sky_stage, "-o", tmp_path / "no" / "rig.usda"), "does not exist")
+    def test_output_directory_missing(self, cli, sky_stage, tmp_path):
+        assert_one_line_error(cli(sky_stage, "-o", tmp_path / "no" / "rig.usda"), "does not exist")
 
-    def test_bad_output_extension(self, sky_stage, tmp_path):
-        assert_one_line_error(run(sky_stage, "-o", tmp_path / "rig.txt"), "extension")
+    def test_bad_output_extension(self, cli, sky_stage, tmp_path):
+        assert_one_line_error(cli(sky_stage, "-o", tmp_path / "rig.txt"), "extension")
         assert not any(name.startswith(".rig") for name in os.listdir(tmp_path))
 
     @pytest.mark.parametrize(
@@ -244,32 +259,32 @@ class TestBadInput:
          (("--method", "magic"), "magic"), (("--bogus",), "--bogus"), (("--radius", "-1"), "--radius"),
          (("--multiplier", "nan"), "--multiplier"), (("--steps",), "--steps needs --preview")],
     )
-    def test_bad_arguments_are_one_line(self, sky_stage, args, fragment):
-        assert_one_line_error(run(sky_stage, *args), fragment)
+    def test_bad_arguments_are_one_line(self, cli, sky_stage, args, fragment):
+        assert_one_line_error(cli(sky_stage, *args), fragment)
 
     def test_no_arguments(self):
         assert_one_line_error(run(), "stage")
 
-    def test_output_and_wrapper_checked_before_writing(self, sky_stage, tmp_path):
+    def test_output_and_wrapper_checked_before_writing(self, cli, sky_stage, tmp_path):
         rig = tmp_path / "r.usda"
-        assert_one_line_error(run(sky_stage, "-o", rig, "--wrapper", tmp_path / "w.txt"), "extension")
-        assert_one_line_error(run(sky_stage, "-o", rig, "--wrapper", tmp_path / "no" / "w.usda"), "does not exist")
-        assert_one_line_error(run(sky_stage, "-o", rig, "--wrapper", rig), "same file")
+        assert_one_line_error(cli(sky_stage, "-o", rig, "--wrapper", tmp_path / "w.txt"), "extension")
+        assert_one_line_error(cli(sky_stage, "-o", rig, "--wrapper", tmp_path / "no" / "w.usda"), "does not exist")
+        assert_one_line_error(cli(sky_stage, "-o", rig, "--wrapper", rig), "same file")
         assert not rig.exists()
 
-    def test_composition_warnings_are_ours_and_quiet_with_q(self, tmp_path):
+    def test_composition_warnings_are_ours_and_quiet_with_q(self, cli, tmp_path):
         write_rgb_exr(tmp_path / "sky.exr", np.ones((4, 8, 3), np.float32))
         path = make_dome_stage(tmp_path, "./sky.exr")
         text = open(path).read().replace("#usda 1.0\n", '#usda 1.0\n(\n    subLayers = [@./gone.usda@]\n)\n', 1)
         open(path, "w").write(text)
-        loud = run(path, "-o", tmp_path / "a.usda")
+        loud = cli(path, "-o", tmp_path / "a.usda")
         assert loud.returncode == 0
         lines = loud.stderr.strip().splitlines()
         assert lines and all(line.startswith("usdlightcut: warning: ") for line in lines)
         assert "gone.usda" in loud.stderr
-        quiet = run(path, "-o", tmp_path / "b.usda", "-q")
+        quiet = cli(path, "-o", tmp_path / "b.usda", "-q")
         assert quiet.returncode == 0 and quiet.stderr == ""
-        assert "gone.usda" in json.loads(run(path, "-o", tmp_path / "c.usda", "--json").stdout)["warnings"][0]
+        assert "gone.usda" in json.loads(cli(path, "-o", tmp_path / "c.usda", "--json").stdout)["warnings"][0]
 
 
 class TestNoPartialFiles:

@@ -286,12 +286,11 @@ class TestTime:
             e = light.GetIntensityAttr().Get(t) * 2 ** light.GetExposureAttr().Get(t) * np.array(light.GetColorAttr().Get(t))
             np.testing.assert_allclose(e, reference_integral(rgb) * factor, rtol=2e-6)
 
-    def test_cli_time(self, tmp_path):
+    def test_cli_time(self, tmp_path, cli):
         path, _ = self.hot_dome(tmp_path)
-        process = subprocess.run([sys.executable, "-m", "usdlightcut", path, "--time", "nan"],
-                                 capture_output=True, text=True)
+        process = cli(path, "--time", "nan")  # the command in this process (conftest.py)
         assert process.returncode == 2 and "--time" in process.stderr
-        assert subprocess.run([sys.executable, "-m", "usdlightcut", path, "--time", "3", "-q"]).returncode == 0
+        assert cli(path, "--time", "3", "-q").returncode == 0
 
 
 class TestReviewCases:

@@ -100,8 +100,8 @@ class TestPyblishFlow:
 
 # --- Item 3: outside tools find the schema and the validator ---
 
-def test_plugin_path_prints_the_plugin_folder():
-    process = subprocess.run([sys.executable, "-m", "usdlightcut", "plugin-path"], capture_output=True, text=True)
+def test_plugin_path_prints_the_plugin_folder(cli):
+    process = cli("plugin-path")  # the command in this process (conftest.py)
     assert process.returncode == 0, process.stderr
     (line,) = process.stdout.splitlines()
     assert os.path.isabs(line) and os.path.isfile(os.path.join(line, "plugInfo.json"))
@@ -125,11 +125,12 @@ OUTSIDE_TOOL = textwrap.dedent("""
 """)
 
 
-def test_a_process_that_never_imports_usdlightcut_finds_the_schema_and_the_validator(small_stage, tmp_path):
+def test_a_process_that_never_imports_usdlightcut_finds_the_schema_and_the_validator(small_stage, tmp_path, cli):
     rig = convert(small_stage, n=4).output_path
     write_rgb_exr(tmp_path / "sky.exr", sky_map(2))  # the texture changes: the rig is stale
-    folder = subprocess.run([sys.executable, "-m", "usdlightcut", "plugin-path"],
-                            capture_output=True, text=True, check=True).stdout.strip()
+    printed = cli("plugin-path")
+    assert printed.returncode == 0, printed.stderr
+    folder = printed.stdout.strip()
     environment = {**os.environ, "PXR_PLUGINPATH_NAME": folder}
     process = subprocess.run([sys.executable, "-c", OUTSIDE_TOOL, small_stage, rig], capture_output=True,
                              text=True, env=environment, cwd=str(tmp_path))

@@ -19,17 +19,24 @@ from usdlightcut.usd.schema import LIGHT_API, RIG_API, is_registered, schema_dir
 from conftest import SAMPLES, make_dome_stage, write_rgb_exr
 
 
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "usdlightcut", *map(str, args)], capture_output=True, text=True)
-
-
-@pytest.fixture
-def courtyard(tmp_path):
-    """A copy of the courtyard sample, with a rig of N = 64 (the golden one's N is automatic)."""
-    folder = tmp_path / "courtyard"
+@pytest.fixture(scope="module")
+def converted_courtyard(tmp_path_factory):
+    """The courtyard sample converted once for this module: a folder with its rig of N = 64 and outputs."""
+    folder = tmp_path_factory.mktemp("template") / "courtyard"
     shutil.copytree(os.path.join(SAMPLES, "courtyard"), folder)
     convert(str(folder / "stage.usda"), n=64, force=True, maxscript=str(folder / "stage.lightcut.ms"),
             json_path=str(folder / "stage.lightcut.json"))
+    return folder
+
+
+@pytest.fixture
+def courtyard(tmp_path, converted_courtyard):
+    """
+    A copy of the courtyard sample, with a rig of N = 64 (the golden one's N is automatic): a copy of
+    the module's one conversion (the outputs hold no path of their folder: the same bytes anywhere).
+    """
+    folder = tmp_path / "courtyard"
+    shutil.copytree(converted_courtyard, folder)
     return str(folder / "stage.usda")
 
 
@@ -101,9 +108,9 @@ class TestSchema:
 
 
 class TestCheck:
-    def test_fresh_then_stale_after_the_texture_changes(self, courtyard):
+    def test_fresh_then_stale_after_the_texture_changes(self, cli, courtyard):
         assert check_rig(courtyard).up_to_date
-        assert run("check", courtyard).returncode == 0
+        assert cli("check", courtyard).returncode == 0
         texture = os.path.join(os.path.dirname(courtyard), "courtyard.exr")
         with open(texture, "r+b") as stream:  # one byte of the pixels changes
             stream.seek(-100, os.SEEK_END)
@@ -112,7 +119,7 @@ class TestCheck:
             stream.write(bytes([byte[0] ^ 1]))
         result = check_rig(courtyard)
         assert not result.up_to_date and "texture content changed" in result.reasons[0]
-        process = run("check", courtyard)
+        process = cli("check", courtyard)
         assert process.returncode == 3 and "texture content changed" in process.stdout
 
     def test_parameters_dome_inputs_and_version(self, courtyard, monkeypatch):
@@ -127,24 +134,24 @@ class TestCheck:
         monkeypatch.setattr("usdlightcut.pipeline.provenance.__version__", "0.1.7")  # a patch release: same output
         assert not any("now 0.1.7" in r for r in check_rig(courtyard).reasons)
 
-    def test_missing_rig_is_stale_and_bad_input_is_2(self, courtyard, tmp_path):
-        assert run("check", courtyard, tmp_path / "none.usda").returncode == 3
-        assert run("check", tmp_path / "absent.usda").returncode == 2
+    def test_missing_rig_is_stale_and_bad_input_is_2(self, cli, courtyard, tmp_path):
+        assert cli("check", courtyard, tmp_path / "none.usda").returncode == 3
+        assert cli("check", tmp_path / "absent.usda").returncode == 2
         foreign = tmp_path / "foreign.usda"
         foreign.write_text("#usda 1.0\n")
-        process = run("check", courtyard, foreign)
+        process = cli("check", courtyard, foreign)
         assert process.returncode == 2 and "not a usdlightcut rig" in process.stderr
 
-    def test_several_domes_use_the_rigs_own(self, courtyard):
+    def test_several_domes_use_the_rigs_own(self, cli, courtyard):
         stage = Usd.Stage.Open(courtyard)
         UsdLux.DomeLight.Define(stage, "/World/Fill")
         stage.Save()
         assert check_rig(courtyard).dome_path == "/World/Env/Sky"
         assert check_rig(courtyard, keep_dome=True).reasons == ["domeMode changed: 'replace' -> 'add'"]
-        assert run("check", courtyard, "--keep-dome").returncode == 3
+        assert cli("check", courtyard, "--keep-dome").returncode == 3
 
-    def test_json(self, courtyard):
-        report = json.loads(run("check", courtyard, "--json", "-n", 8).stdout)
+    def test_json(self, cli, courtyard):
+        report = json.loads(cli("check", courtyard, "--json", "-n", 8).stdout)
         assert report["upToDate"] is False and report["reasons"] == ["n changed: 64 -> 8"]
 
     def test_usd_validation_validator(self, courtyard):
@@ -165,7 +172,7 @@ class TestCheck:
     def test_validator_on_a_referenced_asset_under_a_transform(self, courtyard, tmp_path):
         from pxr import UsdValidation
 
-        wrapper = convert(courtyard, sublayer=True, force=True).wrapper_path
+        wrapper = convert(courtyard, n=64, sublayer=True, force=True).wrapper_path  # the fixture's N: the same rig
         shot = Usd.Stage.CreateNew(str(tmp_path / "shot.usda"))
         asset = UsdGeom.Xform.Define(shot, "/Shot/Asset")
         asset.AddRotateYOp().Set(40.0)
@@ -181,15 +188,17 @@ class TestCheck:
         assert "texture content changed" in error.GetMessage()
 
 
-def _publish_in_process(stage, queue):
-    queue.put(publish(stage).action)
+def _publish_in_process(stage, queue, options):
+    queue.put(publish(stage, **options).action)
 
 
 class TestPublish:
-    def test_second_publish_writes_nothing_and_a_change_regenerates(self, courtyard, monkeypatch):
+    def test_second_publish_writes_nothing_and_a_change_regenerates(self, cli, courtyard, monkeypatch):
         rig = courtyard.replace("stage.usda", "stage.lightcut.usda")
         os.remove(rig)
-        first = publish(courtyard)
+        # N = 64, the fixture's (publishing an automatic rig is test_budget.py's TestProvenance; here it is the
+        # idempotence, which an automatic N would only make slower to show).
+        first = publish(courtyard, n=64)
         assert first.action == "created" and first.wrote
         before = state(rig), os.stat(rig).st_ino, sorted(os.listdir(os.path.dirname(rig)))
         # A second publish must not even try to convert: count the calls of
@@ -203,7 +212,7 @@ class TestPublish:
         assert (state(rig), os.stat(rig).st_ino, sorted(os.listdir(os.path.dirname(rig)))) == before
         texture = os.path.join(os.path.dirname(courtyard), "courtyard.exr")
         write_rgb_exr(texture, np.random.default_rng(0).gamma(0.5, size=(64, 128, 3)).astype(np.float32))
-        assert run("check", courtyard).returncode == 3
+        assert cli("check", courtyard).returncode == 3
         third = publish(courtyard)
         assert third.action == "regenerated" and "texture content changed" in third.reasons[0]
         assert len(conversions) == 1  # the spy sees the conversions publish makes
@@ -245,7 +254,8 @@ class TestPublish:
         os.remove(courtyard.replace("stage.usda", "stage.lightcut.usda"))
         context = multiprocessing.get_context("spawn")
         queue = context.Queue()
-        workers = [context.Process(target=_publish_in_process, args=(courtyard, queue)) for _ in range(2)]
+        # N = 16: the lock is the point, not how N is chosen (each publisher converts what it is asked).
+        workers = [context.Process(target=_publish_in_process, args=(courtyard, queue, {"n": 16})) for _ in range(2)]
         for worker in workers:
             worker.start()
         for worker in workers:
@@ -262,13 +272,14 @@ class TestPublish:
             with pytest.raises(BadInputError, match=r"another publisher has been writing .* for over 0\.2 s"):
                 publish(courtyard, lock_timeout=0.2)
         assert not os.path.exists(rig)
-        assert publish(courtyard, lock_timeout=0.2).action == "created"  # released: the next one converts
+        # released: the next one converts (N = 16: the lock is the point, not how N is chosen)
+        assert publish(courtyard, n=16, lock_timeout=0.2).action == "created"
 
 
 class TestPyblish:
     @pytest.fixture
     def pyblish_context(self, courtyard, pyblish_publish):
-        pyblish, plugins = pyblish_publish(courtyard)
+        pyblish, plugins = pyblish_publish(courtyard, {"n": 64})  # the fixture's N: its rig is up to date
         return pyblish, plugins, courtyard
 
     @staticmethod
@@ -318,12 +329,12 @@ class TestPyblish:
 
 
 class TestDiff:
-    def test_against_itself_is_clean(self, courtyard):
+    def test_against_itself_is_clean(self, cli, courtyard):
         rig = courtyard.replace("stage.usda", "stage.lightcut.usda")
-        process = run("diff", rig, rig)
+        process = cli("diff", rig, rig)
         assert process.returncode == 0 and "same lighting" in process.stdout
 
-    def test_a_rotated_dome_reads_as_its_rotation(self, courtyard, tmp_path):
+    def test_a_rotated_dome_reads_as_its_rotation(self, cli, courtyard, tmp_path):
         rotated = str(tmp_path / "rotated.usda")
         source = Usd.Stage.Open(courtyard)  # kept alive: its layer is exported
         source.GetRootLayer().Export(rotated)
@@ -337,18 +348,18 @@ class TestDiff:
         assert result.rotation_angle == pytest.approx(37.5, abs=0.01)
         np.testing.assert_allclose(np.abs(result.rotation_axis), [0, 1, 0], atol=1e-4)
         assert abs(result.energy_change) < 1e-6
-        process = run("diff", courtyard.replace("stage.usda", "stage.lightcut.usda"), new_rig, "--json")
+        process = cli("diff", courtyard.replace("stage.usda", "stage.lightcut.usda"), new_rig, "--json")
         assert process.returncode == 1
         assert json.loads(process.stdout)["rotation"]["angleDeg"] == pytest.approx(37.5, abs=0.01)
 
-    def test_lights_that_trade_names_are_the_same_lighting(self, courtyard, tmp_path):
+    def test_lights_that_trade_names_are_the_same_lighting(self, cli, courtyard, tmp_path):
         rig = courtyard.replace("stage.usda", "stage.lightcut.usda")
         original = open(rig).read()
         text = original.replace('"light_000"', '"TMP"').replace('"light_001"', '"light_000"').replace('"TMP"', '"light_001"')
         assert text != original
         swapped = tmp_path / "swapped.usda"
         swapped.write_text(text)
-        assert run("diff", rig, swapped).returncode == 0
+        assert cli("diff", rig, swapped).returncode == 0
         pairs = {(p["old"], p["new"]) for p in diff_rigs(read_rig(rig), read_rig(str(swapped))).pairs}
         assert {("light_000", "light_001"), ("light_001", "light_000")} <= pairs  # matched by direction
 
@@ -364,29 +375,29 @@ class TestDiff:
         assert min(changes) >= 20.0 - 7.2451 - 1e-4 and max(changes) <= 20.0
         assert all(p["directionChange"] < 1e-6 for p in result.pairs)
 
-    def test_not_a_rig_is_bad_input(self, courtyard, tmp_path):
+    def test_not_a_rig_is_bad_input(self, cli, courtyard, tmp_path):
         empty = tmp_path / "empty.usda"
         empty.write_text("#usda 1.0\n")
-        process = run("diff", empty, empty)
+        process = cli("diff", empty, empty)
         assert process.returncode == 2 and "not a usdlightcut rig" in process.stderr
-        assert run("diff", courtyard, courtyard).returncode == 2
+        assert cli("diff", courtyard, courtyard).returncode == 2
 
-    def test_energy_and_count_changes(self, courtyard, tmp_path):
+    def test_energy_and_count_changes(self, cli, courtyard, tmp_path):
         # One more median-cut region: 64 lights stay as they were, one is new.
         rig = convert(courtyard, n=64, method="debevec2005", output=str(tmp_path / "n64.usda")).output_path
         other = convert(courtyard, n=65, method="debevec2005", output=str(tmp_path / "n65.usda")).output_path
         result = diff_rigs(read_rig(rig), read_rig(other))
         assert result.only_new == ["light_064"] and not result.within_tolerance
         assert abs(result.energy_change) < 1e-6  # the same dome, cut once more
-        assert run("diff", rig, tmp_path / "missing.usda").returncode == 2
+        assert cli("diff", rig, tmp_path / "missing.usda").returncode == 2
 
-    def test_tolerances(self, courtyard, tmp_path):
+    def test_tolerances(self, cli, courtyard, tmp_path):
         rig = courtyard.replace("stage.usda", "stage.lightcut.usda")
         brighter = tmp_path / "brighter.usda"
         text = open(rig).read().replace("bool inputs:normalize = 1", "float inputs:exposure = 0.001\n                bool inputs:normalize = 1")
         brighter.write_text(text)
-        assert run("diff", rig, brighter).returncode == 1
-        assert run("diff", rig, brighter, "--rtol", "1e-3").returncode == 0
+        assert cli("diff", rig, brighter).returncode == 1
+        assert cli("diff", rig, brighter, "--rtol", "1e-3").returncode == 0
 
     @staticmethod
     def edited(rig, tmp_path, old, new, name="edited.usda"):
@@ -397,7 +408,7 @@ class TestDiff:
         path.write_text(text.replace(old, new, 1))
         return str(path)
 
-    def test_a_light_that_is_not_normalized_reads_as_radiance(self, courtyard, tmp_path):
+    def test_a_light_that_is_not_normalized_reads_as_radiance(self, cli, courtyard, tmp_path):
         # normalize off: intensity is the disc's radiance, E⊥ = intensity · π sin²(angle / 2).
         rig = courtyard.replace("stage.usda", "stage.lightcut.usda")
         radiance = self.edited(rig, tmp_path, "bool inputs:normalize = 1", "bool inputs:normalize = 0")
@@ -406,9 +417,9 @@ class TestDiff:
         (changed,) = [p for p in result.pairs if p["illuminanceChange"] > 1e-6]
         angle = next(l.angle for l in read_rig(rig) if l.name == changed["old"])
         assert changed["illuminanceChange"] == pytest.approx(1 - np.pi * np.sin(np.radians(angle) / 2) ** 2, rel=1e-6)
-        assert run("diff", rig, radiance).returncode == 1
+        assert cli("diff", rig, radiance).returncode == 1
 
-    def test_colour_temperature_and_visibility_count(self, courtyard, tmp_path):
+    def test_colour_temperature_and_visibility_count(self, cli, courtyard, tmp_path):
         rig = courtyard.replace("stage.usda", "stage.lightcut.usda")
         warm = self.edited(rig, tmp_path, "bool inputs:normalize = 1",
                            "bool inputs:enableColorTemperature = 1\n float inputs:colorTemperature = 3000\n"
@@ -416,7 +427,7 @@ class TestDiff:
         result = diff_rigs(read_rig(rig), read_rig(warm))
         assert not result.within_tolerance and len(result.pairs) == 64
         assert max(p["colorChange"] for p in result.pairs) > 0.1  # 3000 K is orange
-        assert run("diff", rig, warm).returncode == 1
+        assert cli("diff", rig, warm).returncode == 1
         hidden = self.edited(rig, tmp_path, "bool inputs:normalize = 1",
                              'bool inputs:normalize = 1\n token visibility = "invisible"', "hidden.usda")
         result = diff_rigs(read_rig(rig), read_rig(hidden))
@@ -455,7 +466,7 @@ class TestVariants:
         stage.Save()
         with pytest.raises(BadInputError, match="inputs:diffuse.*beats any variant"):
             convert(courtyard, output=str(tmp_path / "lod.usda"), variants=[4, 8])
-        convert(courtyard, output=str(tmp_path / "plain.usda"))  # a plain rig still overrides it
+        convert(courtyard, n=16, output=str(tmp_path / "plain.usda"))  # a plain rig still overrides it
         stage = composed(courtyard, str(tmp_path / "plain.usda"))
         assert stage.GetPrimAtPath("/World/Env/Sky").GetAttribute("inputs:diffuse").Get() == 0.0
 
@@ -465,11 +476,11 @@ class TestVariants:
         with pytest.raises(BadInputError, match="parent prim"):
             convert(path, variants=[4, 8])
 
-    def test_cli(self, courtyard, tmp_path):
+    def test_cli(self, cli, courtyard, tmp_path):
         out = tmp_path / "lod.usda"
-        assert run(courtyard, "-o", out, "--variants", "8,32").returncode == 0
+        assert cli(courtyard, "-n", 16, "-o", out, "--variants", "8,32").returncode == 0  # the option, not the budget
         assert 'variantSet "lightcutLOD"' in out.read_text()
-        assert run(courtyard, "-o", out, "--variants", "8,x").returncode == 2
+        assert cli(courtyard, "-o", out, "--variants", "8,x").returncode == 2
 
 
 class TestVariantsAndDomeModes:
@@ -478,7 +489,7 @@ class TestVariantsAndDomeModes:
         stage.GetPrimAtPath("/World/Env/Sky").GetAttribute("inputs:diffuse").Set(1.0)
         stage.Save()
         out = str(tmp_path / "lod.usda")
-        n = convert(courtyard, output=out, variants=[4, 8], dome_mode="add").n
+        n = convert(courtyard, n=16, output=out, variants=[4, 8], dome_mode="add").n  # -n with the listed levels
         specs = []
         Sdf.Layer.FindOrOpen(out).Traverse(Sdf.Path.absoluteRootPath, specs.append)
         assert not [path for path in specs if path.IsPrimPath() and path.name == "Sky"]  # no opinion on the dome

@@ -182,7 +182,7 @@ class TestEmissionInputs:
         ("inputs:intensity", float("nan")), ("inputs:exposure", float("nan")), ("inputs:exposure", float("inf")),
         ("inputs:diffuse", float("nan")), ("inputs:specular", float("inf")),
     ])
-    def test_class_09_a_non_finite_emission_input_is_one_line(self, tmp_path, name, value):
+    def test_class_09_a_non_finite_emission_input_is_one_line(self, tmp_path, name, value, cli):
         write_rgb_exr(tmp_path / "sky.exr", np.ones((8, 16, 3), np.float32))
         path = make_dome_stage(tmp_path, "./sky.exr")
 
@@ -192,9 +192,12 @@ class TestEmissionInputs:
             prim.GetAttribute(name).Set(value)
 
         edit(path, author)
-        # A subprocess: usd-core's blackbody function crashes the process on NaN.
-        process = subprocess.run([sys.executable, "-m", "usdlightcut", path, "-n", "2"], capture_output=True,
-                                 text=True, timeout=120)
+        if name == "inputs:colorTemperature":
+            # A subprocess: usd-core's blackbody function crashes the process on NaN.
+            process = subprocess.run([sys.executable, "-m", "usdlightcut", path, "-n", "2"], capture_output=True,
+                                     text=True, timeout=120)
+        else:  # no blackbody of a non-finite temperature to crash on: the command in this process
+            process = cli(path, "-n", "2")
         assert process.returncode == 2, process.stderr
         assert process.stderr.count("\n") == 1 and name.split(":")[1] in process.stderr
 
@@ -336,7 +339,7 @@ transform = st.fixed_dictionaries({
           suppress_health_check=list(HealthCheck))
 @given(emission=emission, transform=transform)
 def test_any_emission_and_transform_exits_0_with_the_right_light_or_2_with_one_line(
-        tmp_path_factory, emission, transform):
+        tmp_path_factory, cli, emission, transform):
     folder = tmp_path_factory.mktemp("property")
     rgb = np.random.default_rng(4).gamma(0.7, size=(8, 16, 3)).astype(np.float32)
     write_rgb_exr(folder / "sky.exr", rgb)
@@ -357,8 +360,13 @@ def test_any_emission_and_transform_exits_0_with_the_right_light_or_2_with_one_l
         target.AddScaleOp(UsdGeom.XformOp.PrecisionDouble).Set(Gf.Vec3d(*scale))
 
     edit(path, author)
-    process = subprocess.run([sys.executable, "-m", "usdlightcut", path, "-n", "4", "-q",
-                              "--write-json", str(folder / "rig.json")], capture_output=True, text=True, timeout=120)
+    arguments = [path, "-n", "4", "-q", "--write-json", str(folder / "rig.json")]
+    if emission["temperature"] is not None and not math.isfinite(emission["temperature"]):
+        # A subprocess: usd-core's blackbody function crashes the process on a non-finite temperature.
+        process = subprocess.run([sys.executable, "-m", "usdlightcut", *arguments], capture_output=True, text=True,
+                                 timeout=120)
+    else:  # nothing known to crash a process: the command in this one (conftest's cli), the same exit and lines
+        process = cli(*arguments)
     assert process.returncode in (0, 2), (process.returncode, process.stderr)
     if process.returncode == 2:
         assert process.stderr.count("\n") == 1 and "Traceback" not in process.stderr, process.stderr

@@ -23,10 +23,6 @@ MISSING = mitsuba_available()
 needs_mitsuba = pytest.mark.skipif(MISSING is not None, reason=f"Mitsuba 3 is not installed: {MISSING}")
 
 
-def run(*arguments):
-    return subprocess.run([sys.executable, "-m", "usdlightcut", *map(str, arguments)], capture_output=True, text=True)
-
-
 def hot_texel_scene(folder, *, rotate_y=None, exposure=None, height=128, width=256, texel=(40, 70)) -> str:
     """A black dome with one hot texel over a unit sphere on a ground: its light is one point source."""
     rgb = np.zeros((height, width, 3), np.float32)
@@ -88,12 +84,12 @@ class TestRenderCheck:
         wrong_error = render_check(stage, wrong, resolution=24, spp=128)["relRMSE"]
         assert wrong_error > 0.5 and report["relRMSE"] < wrong_error / 30
 
-    def test_a_sample_rig_through_the_command_line(self, tmp_path):
+    def test_a_sample_rig_through_the_command_line(self, cli, tmp_path):
         shutil.copytree(os.path.join(SAMPLES, "courtyard"), tmp_path / "courtyard")
         stage = tmp_path / "courtyard" / "stage.usda"
-        assert run(stage, "-n", 16, "-q", "--force").returncode == 0
+        assert cli(stage, "-n", 16, "-q", "--force").returncode == 0
         picture = tmp_path / "sbs.png"
-        process = run("render-check", stage, "--resolution", 16, "--spp", 32, "--image", picture, "--json")
+        process = cli("render-check", stage, "--resolution", 16, "--spp", 32, "--image", picture, "--json")
         assert process.returncode == 0, process.stderr
         report = json.loads(process.stdout)
         assert report["lights"] == 16 and report["emitters"] == 16 * CONE_SAMPLES  # 18 directions per cone
@@ -103,7 +99,7 @@ class TestRenderCheck:
         assert report["relRMSE"] < 1.05 * report["noiseFloor"]
         # The evaluator's shadow case at the ground pixels, for this 16-light rig: measured 3.9 %.
         assert 0.03 < report["evaluatorAtGroundPixels"] < 0.045 and os.path.getsize(picture) > 0
-        text = run("render-check", stage, "--resolution", 8, "--spp", 8)
+        text = cli("render-check", stage, "--resolution", 8, "--spp", 8)
         assert text.returncode == 0 and "rig vs dome: relRMSE" in text.stdout
 
     def test_every_gprim_kind_is_drawn_and_the_domes_own_diffuse_is_kept(self, tmp_path):
@@ -128,18 +124,18 @@ class TestRenderCheck:
         # Measured: mean ratio 1 + 1.1e-3, relRMSE 1.04 % with a noise floor of 1.15 %.
         assert abs(report["meanRatio"] - 1.0) < 0.002 and report["relRMSE"] < 0.012, report
 
-    def test_a_mesh_with_bad_indices_is_bad_input(self, tmp_path):
+    def test_a_mesh_with_bad_indices_is_bad_input(self, cli, tmp_path):
         stage_path = hot_texel_scene(tmp_path)
         convert(stage_path, n=1)
         layer = Sdf.Layer.FindOrOpen(stage_path)
         layer.GetAttributeAtPath("/World/Ground.faceVertexIndices").default = [0, 1, 2, 9]
         layer.Save()
-        process = run("render-check", stage_path, "--resolution", 8, "--spp", 8)
+        process = cli("render-check", stage_path, "--resolution", 8, "--spp", 8)
         assert process.returncode == 2 and "do not fit its 4 points" in process.stderr
         assert process.stderr.count("\n") == 1
 
-    def test_bad_input_is_one_line(self, tmp_path):
-        missing = run("render-check", tmp_path / "none.usda")
+    def test_bad_input_is_one_line(self, cli, tmp_path):
+        missing = cli("render-check", tmp_path / "none.usda")
         assert missing.returncode == 2 and missing.stderr.count("\n") == 1 and "Traceback" not in missing.stderr
 
 
@@ -204,7 +200,7 @@ class TestProfiles:
         # Read by the spec: a quarter of the light, against a dome twice as bright (its exposure).
         assert by_the_spec["meanRatio"] == pytest.approx(0.125, rel=0.002)  # measured 0.12510
 
-    def test_profiles_are_checked_and_kept(self, tmp_path):
+    def test_profiles_are_checked_and_kept(self, cli, tmp_path):
         from usdlightcut.pipeline import check_rig, publish
 
         shutil.copytree(os.path.join(SAMPLES, "sun_sky"), tmp_path / "s")
@@ -218,5 +214,5 @@ class TestProfiles:
         reasons = check_rig(stage, profile="usd").reasons
         assert reasons[0] == "profile changed: 'blender' -> 'usd'" and "deactivate" in reasons[1]
         assert publish(stage).action == "unchanged"
-        assert run(stage, "--profile", "karma").returncode == 2
+        assert cli(stage, "--profile", "karma").returncode == 2
         assert set(PROFILES) == {"usd", "blender"}

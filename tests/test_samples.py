@@ -3,47 +3,72 @@
 import json
 import os
 import shutil
-import subprocess
-import sys
 
 import pytest
 
 from usdlightcut import convert
 from usdlightcut.pipeline.diff import diff_rigs, read_rig
 
-from conftest import REPO, SAMPLE_NAMES, SAMPLES
+from conftest import REFEREE, REPO, SAMPLE_NAMES, SAMPLES
 
-REFEREE = os.path.join(REPO, "..", "shared", "tools", "check_rig.py")
 REAL_HDRIS = {"courtyard", "studio", "sunset"}
-
-
-@pytest.fixture(params=SAMPLE_NAMES)
-def sample_copy(request, tmp_path):
-    """A copy of the samples (scenes share their textures), so that converting one writes nothing in the repo."""
-    name = request.param
-    shutil.copytree(SAMPLES, tmp_path / "samples")
-    target = tmp_path / "samples" / name
-    for extension in GOLDEN_EXTENSIONS:
-        os.remove(target / f"stage.lightcut{extension}")
-    return name, str(target / "stage.usda")
 
 
 GOLDEN_EXTENSIONS = (".usda", ".ms", ".json")
 
 
-def test_each_sample_reproduces_its_golden_files(sample_copy):
-    name, stage = sample_copy
+def fresh_copy(folder, name):
+    """A copy of the samples in ``folder`` (scenes share their textures), without ``name``'s golden outputs."""
+    shutil.copytree(SAMPLES, folder / "samples")
+    target = folder / "samples" / name
+    for extension in GOLDEN_EXTENSIONS:
+        os.remove(target / f"stage.lightcut{extension}")
+    return str(target / "stage.usda")
+
+
+def convert_like_the_goldens(stage):
+    """The conversion the goldens are made by: the defaults, with the MaxScript and the JSON; the outputs' base."""
     base = os.path.join(os.path.dirname(stage), "stage.lightcut")
-    for attempt in range(2):  # the second time over our own outputs
-        convert(stage, maxscript=base + ".ms", json_path=base + ".json")
-        for extension in GOLDEN_EXTENSIONS:
-            golden = open(os.path.join(SAMPLES, name, "stage.lightcut" + extension), "rb").read()
-            produced = open(base + extension, "rb").read()
-            assert produced == golden, f"{name}: differs from samples/{name}/stage.lightcut{extension}"
+    convert(stage, maxscript=base + ".ms", json_path=base + ".json")
+    return base
+
+
+@pytest.fixture(scope="module", params=SAMPLE_NAMES)
+def converted_sample(request, tmp_path_factory):
+    """(name, base of its outputs): each sample converted once, in a copy, for every test of its outputs."""
+    name = request.param
+    return name, convert_like_the_goldens(fresh_copy(tmp_path_factory.mktemp(name), name))
+
+
+def golden(name, extension):
+    return open(os.path.join(SAMPLES, name, "stage.lightcut" + extension), "rb").read()
+
+
+@pytest.mark.parametrize("extension", GOLDEN_EXTENSIONS)
+def test_each_sample_reproduces_its_golden_files(converted_sample, extension):
+    name, base = converted_sample
+    produced = open(base + extension, "rb").read()
+    assert produced == golden(name, extension), f"{name}: differs from samples/{name}/stage.lightcut{extension}"
+
+
+def test_the_semantic_diff_agrees_with_each_golden_rig(converted_sample):
     # The semantic diff agrees: the same lighting, within the default tolerances.
+    name, base = converted_sample
     golden_rig = read_rig(os.path.join(SAMPLES, name, "stage.lightcut.usda"))
     result = diff_rigs(golden_rig, read_rig(base + ".usda"))
     assert result.within_tolerance and result.rotation_angle < 1e-6, result.summary()
+
+
+def test_a_second_conversion_over_its_own_outputs_reproduces_the_goldens(tmp_path):
+    # Converting again where our own outputs already are (they are replaced, and never read as input)
+    # gives the same bytes. One sample, the quickest, is enough for this: the outputs' presence
+    # does not depend on the map (and test_convert.py's test_twice_gives_identical_bytes has it too).
+    name = "sun_sky"
+    stage = fresh_copy(tmp_path, name)
+    for _ in range(2):
+        base = convert_like_the_goldens(stage)
+        for extension in GOLDEN_EXTENSIONS:
+            assert open(base + extension, "rb").read() == golden(name, extension), f"{name}{extension}"
 
 
 @pytest.mark.parametrize("name", SAMPLE_NAMES)
@@ -60,14 +85,9 @@ def test_samples_have_their_notice():
 
 @pytest.mark.skipif(not os.path.exists(REFEREE), reason="the shared referee (../shared/tools/check_rig.py) is not beside this checkout")
 @pytest.mark.parametrize("name", SAMPLE_NAMES)
-def test_outside_referee_on_golden_rigs(name):
+def test_outside_referee_on_golden_rigs(name, golden_referee):
     folder = os.path.join(SAMPLES, name)
-    process = subprocess.run(
-        [sys.executable, REFEREE, os.path.join(folder, "stage.usda"), os.path.join(folder, "stage.lightcut.usda"), "--json"],
-        capture_output=True, text=True,
-    )
-    assert process.returncode == 0, process.stderr
-    report = json.loads(process.stdout.splitlines()[0])
+    report = golden_referee(name)  # the referee's --json on the committed stage and rig (conftest.py)
     rig = read_rig(os.path.join(folder, "stage.lightcut.usda"))
     assert report["lights"] == len(rig) > 1 and report["domes_left_lighting"] == 0
     assert abs(report["energy"] - 1.0) < 1e-6

@@ -156,21 +156,19 @@ def test_render_settings_name_the_camera():
     assert analyse_scene(stage, DOME).cameras == ["/World/Cam"]
 
 
-def test_the_conversion_reports_the_scenes_effects(tmp_path):
+def test_the_conversion_reports_the_scenes_effects(tmp_path, cli):
     import json
     import os
     import shutil
-    import subprocess
-    import sys
 
     from conftest import SAMPLES
 
     shutil.copytree(os.path.join(SAMPLES, "courtyard"), tmp_path / "courtyard")
     stage = str(tmp_path / "courtyard" / "stage.usda")
-    process = subprocess.run([sys.executable, "-m", "usdlightcut", stage, "--json", "--force"],
-                             capture_output=True, text=True)
+    # The command in this process (conftest's cli), at a fixed N: the scene is read whatever N is.
+    process = cli(stage, "-n", 8, "--json", "--force")
     assert process.returncode == 0, process.stderr
     # A sphere on a ground plane, no materials, no camera.
     assert json.loads(process.stdout)["scene"] == {"effects": ["diffuse", "shadows"], "surfaces": 2, "cameras": []}
-    text = subprocess.run([sys.executable, "-m", "usdlightcut", stage, "--force"], capture_output=True, text=True)
+    text = cli(stage, "-n", 8, "--force")
     assert "the scene uses: diffuse, shadows (2 lit surfaces, no camera)" in text.stdout

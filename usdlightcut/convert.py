@@ -20,7 +20,8 @@ from pxr import Tf
 
 from usdlightcut.budget import Plan, choose_n, plan_effects
 from usdlightcut.core.animation import emission_animation
-from usdlightcut.core.cut import CutResult, cut_environment, energy_table
+from usdlightcut.cache import ArrayCache, open_cache
+from usdlightcut.core.cut import CutResult, checked_map, cut_environment, energy_table
 from usdlightcut.core.geometry import world_up
 from usdlightcut.core.methods import method_named
 from usdlightcut.conversion import Conversion
@@ -31,9 +32,10 @@ from usdlightcut.options import ConvertOptions
 from usdlightcut.outputs import RigRecord, check_outputs, write_outputs
 from usdlightcut.progress import Progress
 from usdlightcut.texture.hygiene import BAD_KINDS
+from usdlightcut.version import code_digest
 from usdlightcut.usd.layer import rig_scope_path, source_stage_metadata
 from usdlightcut.usd.scene import SceneEffects, analyse_scene
-from usdlightcut.usd.dome import DomeSource, read_dome
+from usdlightcut.usd.dome import DomeSource, dome_inputs_hash, read_dome
 from usdlightcut.usd.stage import local_active_opinion, local_opinions, open_stage
 from usdlightcut.writers.preview import require_pillow
 
@@ -90,15 +92,40 @@ def _read_scene(stage_path: str, options: ConvertOptions, progress: Progress) ->
     return _Scene(stage, dome, scene, plan, warnings)
 
 
+#: The largest energy table kept in the dome cache (a 4096×2048 map's is
+#: 64 MiB; a 16K map's, 1 GiB, is computed again rather than read back).
+CACHED_TABLE_BYTES = 1 << 27
+
+
+def _cache_key(dome: DomeSource, environment: Environment, options: ConvertOptions) -> dict:
+    """
+    What a dome cache entry of this conversion is keyed by: the texture's
+    bytes, every dome input, how the texture was read and repaired, the
+    options that shape the cut and the fit, and the code itself.
+    """
+    return {"texture": environment.digest, "dome": dome_inputs_hash(dome), "badTexels": options.bad_texels,
+            "layer": options.layer, "colorspace": options.colorspace, "method": options.method,
+            "angle": options.angle, "profile": options.profile, "code": code_digest()}
+
+
 def _environment(dome: DomeSource, options: ConvertOptions, warnings: list[str], timings: dict,
-                 progress: Progress) -> tuple[Environment, SummedAreaTable]:
-    """The dome's texture as latlong and its energy table; a dome that emits nothing refused."""
+                 progress: Progress, cache: ArrayCache) -> tuple[Environment, SummedAreaTable]:
+    """The dome's texture as latlong and its energy table (from ``cache`` if it holds it); a dark dome refused."""
     environment = load_environment(dome, bad_texels=options.bad_texels, colorspace=options.colorspace,
                                    layer=options.layer, progress=progress)
     timings.update(environment.timings)
     warnings.extend(_bad_texel_warning(environment.texture.bad_texels, options.bad_texels))
     start = perf_counter()
-    table = energy_table(environment.texture.rgb, dome.radiance_scale, environment.color_space[1])
+    rgb = environment.texture.rgb
+    key = {**_cache_key(dome, environment, options), "size": list(rgb.shape)}
+    found = cache.get("energy-table", key) if cache.enabled else None
+    if found is not None and found["table"].shape == (rgb.shape[0] + 1, rgb.shape[1] + 1):
+        checked_map(rgb)
+        table = SummedAreaTable(found["table"])
+    else:
+        table = energy_table(rgb, dome.radiance_scale, environment.color_space[1])
+        if cache.enabled and table.table.nbytes <= CACHED_TABLE_BYTES:
+            cache.put("energy-table", key, {"table": table.table})
     timings["energy table"] = perf_counter() - start
     if not table.total > 0:
         raise BadInputError(
@@ -214,12 +241,13 @@ def convert(stage_path: str, options: ConvertOptions | None = None, *, progress:
     options = ConvertOptions(**{**vars(options), "dome_mode": plan.dome_mode})
     timings["stage"] = perf_counter() - start
 
-    environment, table = _environment(dome, options, warnings, timings, progress)
+    cache = open_cache(options.cache)
+    environment, table = _environment(dome, options, warnings, timings, progress, cache)
     rgb, weights = environment.texture.rgb, environment.color_space[1]
     # The one cut of this dome, at any N: the budget's, the fixed N's and the LOD variants'.
     cut_at = partial(cut_environment, rgb, scale=dome.radiance_scale, rotation=dome.rotation,
                      method=options.method, angle=options.angle, table=table, luminance_weights=weights)
-    result, budget = _cut(options, environment, dome, plan, cut_at, table, timings, progress)
+    result, budget = _cut(options, environment, dome, plan, cut_at, table, timings, progress, cache)
     if budget is not None and not budget["met"]:
         warnings.append(_missed_tolerance(budget, plan))
     n = options.n if budget is None else budget["n"]
@@ -258,7 +286,7 @@ def convert(stage_path: str, options: ConvertOptions | None = None, *, progress:
 
 
 def _cut(options: ConvertOptions, environment: Environment, dome: DomeSource, plan: Plan, cut_at, table,
-         timings: dict, progress: Progress) -> tuple[CutResult, dict | None]:
+         timings: dict, progress: Progress, cache: ArrayCache) -> tuple[CutResult, dict | None]:
     """The rig of ``-n N``, or of the N the budget chooses (with its report)."""
     if options.n != "auto":
         with progress.step(f"cutting into {options.n} regions"):
@@ -269,6 +297,7 @@ def _cut(options: ConvertOptions, environment: Environment, dome: DomeSource, pl
         environment.texture.rgb, cut_at, plan, table=table, sampler=method_named(options.method).sampler,
         scale=dome.radiance_scale, rotation=dome.rotation, luminance_weights=environment.color_space[1],
         up=world_up(dome.up_axis), tolerance=options.tolerance, max_n=options.max_n, progress=progress,
+        cache=cache if cache.enabled else None, key=_cache_key(dome, environment, options),
     )
     timings.update(budget_timings)
     return result, budget

@@ -69,6 +69,7 @@ class ConvertOptions:
     colorspace: str | None = None
     time: float | None = None
     profile: str = DEFAULT_PROFILE
+    cache: bool = True
 
     @classmethod
     def names(cls) -> tuple[str, ...]:
@@ -97,10 +98,13 @@ class ConvertOptions:
             raise BadInputError(f"--multiplier must be >= 0, got {self.multiplier}")
         if self.steps and not self.preview:
             raise BadInputError("--steps needs --preview")
+        if not isinstance(self.cache, (bool, np.bool_)):
+            # A hook's cache="false" would be truthy: only a real boolean says yes or no.
+            raise BadInputError(f"cache must be True or False (--no-cache), got {self.cache!r}")
         self.renderer()
         n, tolerance, max_n = _checked_budget(self.n, self.tolerance, self.max_n)
         return replace(self, n=n, tolerance=tolerance, max_n=max_n, dome_mode=self._dome_mode(),
-                       variants=self._variants())
+                       variants=self._variants(), cache=bool(self.cache))
 
     def _dome_mode(self) -> str | None:
         dome_mode = self.dome_mode or ("add" if self.keep_dome else None)

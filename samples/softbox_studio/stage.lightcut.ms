@@ -41,13 +41,13 @@
         usdlightcutLight rigLayer "usdlightcut_Sky_light_013" [785.4063,-266.8566,558.502] (color 255 220.85 169.4324) 0.644228 1000 "7.245" "2.023902 1.752858 1.344763"
         usdlightcutLight rigLayer "usdlightcut_Sky_light_014" [820.022,-366.9626,439.2065] (color 255 220.5021 168.5685) 0.5835594 1000 "7.245" "1.833306 1.585285 1.211912"
         usdlightcutLight rigLayer "usdlightcut_Sky_light_015" [626.1945,-626.3238,464.3264] (color 255 225.1842 182.1813) 0.5047004 1000 "7.245" "1.585563 1.400171 1.132784"
-        usdlightcutLight rigLayer "usdlightcut_Sky_light_016" [864.0769,-217.1859,454.094] (color 255 222.594 174.1084) 0.4366164 1000 "7.245" "1.371671 1.197356 0.9365473"
+        usdlightcutLight rigLayer "usdlightcut_Sky_light_016" [864.0769,-217.1859,454.094] (color 255 222.594 174.1084) 0.4366168 1000 "7.245" "1.371672 1.197356 0.9365473"
         usdlightcutLight rigLayer "usdlightcut_Sky_light_017" [500.3169,-492.5761,712.0757] (color 255 223.5121 176.457) 0.3989989 1000 "7.245" "1.253492 1.098708 0.8674018"
         usdlightcutLight rigLayer "usdlightcut_Sky_light_018" [-158.1652,357.7694,920.3178] (color 255 254.1402 253.1341) 0.3326908 1000 "7.245" "1.045179 1.041655 1.037531"
         usdlightcutLight rigLayer "usdlightcut_Sky_light_019" [-0.400032,-837.8478,-545.9037] (color 247.897 250.1799 255) 0.1405608 1000 "7.245" "0.4292844 0.4332376 0.4415847"
         usdlightcutLight rigLayer "usdlightcut_Sky_light_020" [-55.54219,971.574,-230.1283] (color 255 253.1624 250.0391) 0.1302282 1000 "7.245" "0.4091241 0.4061759 0.4011648"
         usdlightcutLight rigLayer "usdlightcut_Sky_light_021" [-559.22,698.6592,446.2604] (color 247.6873 250.028 255) 0.1088774 1000 "7.245" "0.3322393 0.335379 0.3420483"
         usdlightcutLight rigLayer "usdlightcut_Sky_light_022" [429.1944,187.9951,883.4308] (color 250.8172 252.7421 255) 0.02629729 1000 "7.245" "0.08126019 0.08188383 0.08261536"
-        usdlightcutLight rigLayer "usdlightcut_Sky_light_023" [965.4928,-3.479264,-260.4066] (color 236.8678 243.8953 255) 0.02461183 1000 "7.245" "0.07182234 0.07395321 0.07732034"
+        usdlightcutLight rigLayer "usdlightcut_Sky_light_023" [965.4928,-3.479265,-260.4066] (color 236.8678 243.8953 255) 0.02461183 1000 "7.245" "0.07182234 0.07395321 0.07732034"
     )
 )

@@ -21,11 +21,13 @@ import argparse
 import math
 
 from usdlightcut.budget import parse_tolerance
+from usdlightcut.cache import CACHE_VARIABLE
 from usdlightcut.core.effects import EFFECTS
 from usdlightcut.errors import EXIT_BAD_INPUT
 
 __all__ = [
     "Parser",
+    "add_cache_flag",
     "add_json_flag",
     "add_rig_arguments",
     "angle",
@@ -136,3 +138,11 @@ def add_rig_arguments(parser: argparse.ArgumentParser, stage_help: str) -> None:
 
 def add_json_flag(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print a JSON report on stdout")
+
+
+def add_cache_flag(parser) -> None:
+    """``--no-cache``: the dome's energy table and truths computed anew, the cache neither read nor written."""
+    parser.add_argument("--no-cache", dest="cache", action="store_false",
+                        help="compute the dome's energy table and truths anew instead of reusing them from the "
+                        f"cache (the user's cache folder, e.g. ~/.cache/usdlightcut; {CACHE_VARIABLE}=DIR moves "
+                        f"it, {CACHE_VARIABLE}=off turns it off)")

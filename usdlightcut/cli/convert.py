@@ -3,7 +3,8 @@
 ====================================================================
 
 The arguments become one :class:`usdlightcut.options.ConvertOptions` (every
-field has the argument of its name, ``--wrapper`` folded into ``sublayer``),
+field has the argument of its name, ``--wrapper`` folded into ``sublayer``,
+``--no-cache`` setting ``cache``),
 then :func:`usdlightcut.convert.convert` runs and, with ``--report``, the
 evaluator measures what it wrote.
 """
@@ -17,6 +18,7 @@ from time import perf_counter
 
 from usdlightcut.budget import DEFAULT_MAX_N, DEFAULT_TOLERANCE, MAX_AUTO_N
 from usdlightcut.cli.arguments import (
+    add_cache_flag,
     angle,
     counts,
     effects,
@@ -112,6 +114,7 @@ def _add_input_arguments(group) -> None:
     group.add_argument("--layer", metavar="NAME",
                        help="the EXR layer (or part) to read when the texture has several, e.g. beauty "
                        f"(default: the only one, else the unprefixed RGB, else {', '.join(PREFERRED_LAYERS)})")
+    add_cache_flag(group)
 
 
 def _add_other_outputs(group) -> None:

@@ -84,13 +84,23 @@ def conversion_summary(report: dict) -> str:
         lines.append(
             f"N={budget['n']} {'meets' if budget['met'] else 'is the best of the ladder, and misses'} the "
             f"tolerance {100 * budget['tolerance']:g}%" + (f": {errors}" if errors else " (nothing to simulate)")
-            + f" (tried N = {tried})"
+            + f" (tried N = {tried}" + _from_cache(budget) + ")"
         )
+        bounds = budget.get("evaluatorError") or {}
+        if bounds:
+            lines.append("the truth it was measured against is off by at most "
+                         + ", ".join(f"{effect} {percent(bound)}" for effect, bound in bounds.items()))
     if report["wrapper"]:
         lines.append(f"wrapper stage {report['wrapper']}")
     if report["otherOutputs"]:
         lines.append("also wrote " + ", ".join(report["otherOutputs"]))
     return "\n".join(lines)
+
+
+def _from_cache(budget: dict) -> str:
+    """What the dome cache gave the budget, for its summary line."""
+    return {"choice": "; the choice from the dome cache", "truth": "; the truth from the dome cache"}.get(
+        budget.get("cache"), "")
 
 
 def conversion_warnings(report: dict) -> list[str]:
@@ -120,8 +130,10 @@ def evaluation_summary(report: dict) -> str:
         )
     aggregation = report.get("aggregation", {})
     if aggregation:
-        parts = [f"{effect} {percent(value['quarterBlocksChange'])}" for effect, value in aggregation.items()]
-        lines.append("evaluator's own error, at most (change with a quarter of the blocks): " + ", ".join(parts))
+        parts = [f"{effect} {percent(value['bound'])} (certified)" if value.get("certified")
+                 else f"{effect} {percent(value['quarterBlocksChange'])} (change with a quarter of the blocks)"
+                 for effect, value in aggregation.items()]
+        lines.append("evaluator's own error, at most: " + ", ".join(parts))
     return "\n".join(lines)
 
 

@@ -2,11 +2,11 @@
 Least-squares refit of distant lights to the dome's irradiance
 ==============================================================
 
--   :func:`irradiance_target`: the dome's RGB irradiance on a set of
-    normals, from energy-preserving blocks of the texture.
 -   :func:`refit_lights`: move and reweigh lights so that their irradiance
-    matches the target, the energy kept exactly.
--   :func:`refit_environment`: both, sized for the number of lights.
+    matches a target (:func:`usdlightcut.core.irradiance.irradiance_target`,
+    also importable from here), the energy kept exactly.
+-   :func:`refit_environment`: both, sized for the number of lights, the
+    targets kept for the next N.
 
 Why. Median cut places one light per region at its energy centroid with the
 region's energy. That is exact in energy but not in the picture: a point
@@ -27,12 +27,24 @@ energy constraint never has to be enforced or repaired.
 
 Colour: with the directions fixed, each RGB channel's weights are fitted to
 that channel's irradiance, a convex least-squares problem on the simplex
-``{w ≥ 0, Σ w = channel energy}`` (accelerated projected gradient), started
-from each region's own colour. Every channel keeps its energy exactly.
+``{w ≥ 0, Σ w = channel energy}`` (accelerated projected gradient on the
+Gram matrix, the three channels at once), started from each region's own
+colour. Every channel keeps its energy exactly.
 
-Above :data:`MOVE_LIMIT` lights only the weights are fitted: the dense
-normal equations of the direction fit cost K·(3N)², and the gain shrinks as
-the lights get many.
+Cost. Up to :data:`GROUP_LIGHTS` lights move together: each of the 20
+steps forms the dense normal equations, K·(3N)², and solves them, (3N)³.
+More lights move by blocks of nearby lights (block coordinate descent):
+each sweep takes one step on each block's luminances and directions, the
+other lights' irradiance held and the block's share of the luminance kept.
+The sweeps alternate between two partitions (the second of the lights
+turned), so that luminance flows across the blocks' boundaries. A sweep
+costs K·N·3·GROUP_LIGHTS instead of K·(3N)² (4× less at N = 256) and small
+solves. Above :data:`MOVE_LIMIT` lights only the weights are fitted. The
+targets are kept per dome and size (``targets``), a large one summed by
+groups of blocks (:func:`usdlightcut.core.irradiance.grouped_moment_irradiance`).
+At 1024×512 (``benchmarks/bench_fit.py``, targets kept) N = 128 and 256
+cost 0.34–0.40 and 0.65–0.73 s CPU against 0.93 and 3.2 s moving all the
+lights together, for the same diffuse error on average (N = 128–256).
 
 The fit normals are a Fibonacci set turned by a fixed irrational rotation,
 so that an evaluator's own Fibonacci normals never coincide with them.
@@ -52,9 +64,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from usdlightcut.core.geometry import tangent_frame
-from usdlightcut.core.irradiance import block_size, cap_irradiance, moment_irradiance
-from usdlightcut.core.projection.latlong import block_sums, row_solid_angles
-from usdlightcut.core.projection.sphere import fibonacci_sphere
+from usdlightcut.core.irradiance import (
+    FIT_NORMALS, TARGET_CELLS, DomeTargets, IrradianceTarget, cap_irradiance, fit_normals, irradiance_target,
+)
 from usdlightcut.core.rig import DistantLight
 
 # OpenBLAS's threads make the small dense solves ~10× slower on a busy
@@ -62,33 +74,22 @@ from usdlightcut.core.rig import DistantLight
 from threadpoolctl import threadpool_limits
 
 __all__ = [
-    "IrradianceTarget",
-    "irradiance_target",
-    "refit_lights",
-    "refit_environment",
-    "fit_normals",
-    "MOVE_LIMIT",
-    "FIT_NORMALS",
+    "IrradianceTarget", "irradiance_target", "refit_lights", "refit_environment", "fit_normals",
+    "MOVE_LIMIT", "GROUP_LIGHTS", "FIT_NORMALS",
 ]
 
-#: Normals the fit matches irradiance on.
-FIT_NORMALS = 1024
-
-#: Blocks of the target at most (a 2K map becomes 128×64 blocks of 16²).
-#: Measured on the shared HDRIs, the target's own error (relRMS against
-#: per-texel integration) is 0.02–0.04 % with 8192 blocks and falls about
-#: 4× for each 4× more blocks.
-TARGET_CELLS = 1 << 13
-
-#: Most lights whose directions are fitted (3N unknowns, dense normal
-#: equations: the cost grows as K·N²).
+#: Most lights whose directions are fitted.
 MOVE_LIMIT = 256
+
+#: Most lights moved together; more are moved by blocks of this many.
+GROUP_LIGHTS = 64
 
 #: Fewer texels per light than this: no fit (see :func:`refit_environment`).
 MIN_TEXELS_PER_LIGHT = 64
 
 #: Levenberg–Marquardt limits: 20 steps give all but ~5 % of the gain of 60
-#: on the shared HDRIs at N = 64, in a third of the time.
+#: on the shared HDRIs at N = 64, in a third of the time (blocks: 20 sweeps;
+#: 15 lose 4 % of the accuracy on average at N = 96–256).
 _ITERATIONS = 20
 _RELATIVE_GAIN = 1e-6
 
@@ -96,166 +97,196 @@ _RELATIVE_GAIN = 1e-6
 _WEIGHT_ITERATIONS = 150
 
 
-def fit_normals(count: int = FIT_NORMALS) -> np.ndarray:
+@dataclass
+class _Damping:
+    """Levenberg–Marquardt damping of one set of lights, kept from step to step."""
+
+    value: float = 1e-3
+    # Marquardt's ÷3 / ×4 for lights fitted together; for blocks, Nielsen's
+    # rule (from the gain ratio), which rejects fewer trial steps, and the
+    # normal equations in float32 (their rounding, 1e-7, is far below a step's).
+    blocks: bool = False
+    nu: float = 2.0
+
+    def accepted(self, gain_ratio: float) -> None:
+        if self.blocks:
+            self.value = max(self.value * max(1.0 / 3.0, 1.0 - (2.0 * gain_ratio - 1.0) ** 3), 1e-9)
+            self.nu = 2.0
+        else:
+            self.value = max(self.value / 3.0, 1e-9)
+
+    def rejected(self) -> None:
+        if self.blocks:
+            self.value, self.nu = self.value * self.nu, 2.0 * self.nu
+        else:
+            self.value *= 4.0
+
+
+def _softmax(logits: np.ndarray, total: float) -> np.ndarray:
+    share = np.exp(logits - logits.max())
+    return total * share / share.sum()
+
+
+def _step(normals, wanted, total, directions, logits, half_angle, cap, damping: _Damping):
     """
-    ``count`` unit normals: a Fibonacci spiral turned by a fixed rotation.
-
-    Examples
-    --------
-    >>> n = fit_normals(64)
-    >>> n.shape, bool(np.allclose(np.linalg.norm(n, axis=1), 1))
-    ((64, 3), True)
+    One Levenberg–Marquardt step on ``Σ_k (Σ_i w_i c_i(n_k·d_i) − wanted_k)²``
+    with ``w = total · softmax(logits)``, over the logits and the directions
+    (two tangent offsets per light, renormalised); ``cap`` is the kernel
+    ``c_i(n_k·d_i)`` and its slope at ``directions``, light by light
+    (``(N, K)``: each light's row is contiguous). Returns the new
+    ``(directions, logits, cap, relative gain)``, or None when no damping
+    below 1e8 lowers the cost.
     """
-    spiral = fibonacci_sphere(count, phase=1.0)
-    # Rotation by 1 radian about (1, 2, 3)/√14: any fixed irrational turn will do.
-    axis = np.array([1.0, 2.0, 3.0]) / math.sqrt(14.0)
-    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    turn = np.eye(3) + math.sin(1.0) * k + (1.0 - math.cos(1.0)) * (k @ k)
-    return spiral @ turn.T
-
-
-@dataclass(frozen=True)
-class IrradianceTarget:
-    """The dome's irradiance on :attr:`normals`, in the dome's frame."""
-
-    normals: np.ndarray  # (K, 3)
-    irradiance: np.ndarray  # (K, 3) RGB irradiance
-    luminance_weights: np.ndarray  # (3,)
-
-
-def irradiance_target(
-    rgb: np.ndarray,
-    *,
-    scale: np.ndarray,
-    luminance_weights: np.ndarray,
-    normals: np.ndarray | None = None,
-    cells: int = TARGET_CELLS,
-) -> IrradianceTarget:
-    """
-    The dome's RGB irradiance ``E(n) = Σ_b max(0, n·M_b)`` over blocks
-    ``b`` (at most ``cells`` of them), each kept as its vector irradiance
-    ``M_b``: exact for every block wholly above or below the horizon of n.
-
-    Examples
-    --------
-    A constant dome of radiance 1 gives π everywhere:
-
-    >>> t = irradiance_target(np.ones((32, 64, 3)), scale=np.ones(3),
-    ...                       luminance_weights=np.array([0.2126, 0.7152, 0.0722]))
-    >>> bool(np.allclose(t.irradiance, np.pi, rtol=2e-3))
-    True
-    """
-    height, width = rgb.shape[:2]
-    normals = fit_normals() if normals is None else np.asarray(normals, np.float64)
-    scale = np.asarray(scale, np.float64)
-    _, moments = block_sums(rgb, row_solid_angles(height, width), block_size(height, width, cells))
-    moments *= scale[None, :, None]
-    moments = moments[np.any(moments != 0.0, axis=(1, 2))]
-    # float32 products: the target's own error (blocks) is 1e-4, far above
-    # float32's 1e-7, and the products are the cost.
-    irradiance = moment_irradiance(normals, moments, single=True)
-    return IrradianceTarget(normals, irradiance, np.asarray(luminance_weights, np.float64))
-
-
-def _fit(
-    normals: np.ndarray,
-    wanted: np.ndarray,
-    total: float,
-    directions: np.ndarray,
-    start: np.ndarray,
-    half_angle: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray]:
-    """
-    Levenberg–Marquardt on ``Σ_k (Σ_i w_i c_i(n_k·d_i) − wanted_k)²`` with
-    ``w = total · softmax(s)``, over ``s`` and the directions (two tangent
-    offsets per light, renormalised after each step).
-    """
+    kernel, slope = cap
     count = len(directions)
+    w = _softmax(logits, total)
+    residual = wanted - w @ kernel
+    cost = float(residual @ residual)
+    if cost == 0.0:
+        return None
+    # ∂model/∂s_j = w_j (c_j − model/W);  ∂model/∂(d_j + a t) / ∂a = w_j c'_j (n·t).
+    # Transposed, a row per parameter: the products run along contiguous rows.
+    jacobian = np.empty((3 * count, len(normals)), np.float32 if damping.blocks else np.float64)
+    jacobian[:count] = (kernel - (wanted - residual)[None, :] / total) * w[:, None]
+    frames = tangent_frame(directions)
+    first, second = frames[..., 0], frames[..., 1]
+    weighted_slope = slope * w[:, None]
+    jacobian[count : 2 * count] = weighted_slope * (first @ normals.T)
+    jacobian[2 * count :] = weighted_slope * (second @ normals.T)
+    normal_matrix = np.asarray(jacobian @ jacobian.T, np.float64)
+    gradient = np.asarray(jacobian @ residual.astype(jacobian.dtype), np.float64)
+    diagonal = np.diag(np.diag(normal_matrix) + 1e-12 * np.trace(normal_matrix) / len(normal_matrix))
+    while damping.value < 1e8:
+        step = np.linalg.solve(normal_matrix + damping.value * diagonal, gradient)
+        trial = directions + step[count : 2 * count, None] * first + step[2 * count :, None] * second
+        trial /= np.linalg.norm(trial, axis=1, keepdims=True)
+        trial_cap = cap_irradiance(trial @ normals.T, half_angle[:, None], slope=True)
+        trial_residual = wanted - _softmax(logits + step[:count], total) @ trial_cap[0]
+        trial_cost = float(trial_residual @ trial_residual)
+        if trial_cost < cost:
+            predicted = float(step @ (damping.value * (diagonal @ step) + gradient))
+            damping.accepted((cost - trial_cost) / predicted if predicted > 0 else 0.0)
+            return trial, logits + step[:count], trial_cap, (cost - trial_cost) / cost
+        damping.rejected()
+    return None
 
-    def weights_of(logits: np.ndarray) -> np.ndarray:
-        share = np.exp(logits - logits.max())
-        return total * share / share.sum()
 
-    def evaluate(dirs, logits):
-        kernel, slope = cap_irradiance(normals @ dirs.T, half_angle, slope=True)
-        w = weights_of(logits)
-        residual = wanted - kernel @ w
-        return kernel, slope, w, residual, float(residual @ residual)
-
+def _fit(normals, wanted, total, directions, start, half_angle) -> tuple[np.ndarray, np.ndarray]:
+    """The fitted directions and luminances: together, or by blocks of nearby lights."""
     logits = np.log(np.maximum(start, total * 1e-12))
-    kernel, slope, w, residual, cost = evaluate(directions, logits)
-    damping = 1e-3
-    small_gains = 0
+    if len(directions) > GROUP_LIGHTS:
+        return _fit_by_blocks(normals, wanted, total, directions, _softmax(logits, total), half_angle)
+    cap = cap_irradiance(directions @ normals.T, half_angle[:, None], slope=True)
+    damping, small_gains = _Damping(), 0
     for _ in range(_ITERATIONS):
-        # ∂model/∂s_j = w_j (c_j − model/W);  ∂model/∂(d_j + a t) / ∂a = w_j c'_j (n·t).
-        model = wanted - residual
-        frames = tangent_frame(directions)
-        first, second = frames[..., 0], frames[..., 1]
-        weighted_slope = slope * w[None, :]
-        jacobian = np.concatenate(
-            [
-                (kernel - model[:, None] / total) * w[None, :],
-                weighted_slope * (normals @ first.T),
-                weighted_slope * (normals @ second.T),
-            ],
-            axis=1,
-        )
-        normal_matrix = jacobian.T @ jacobian
-        gradient = jacobian.T @ residual
-        diagonal = np.diag(np.diag(normal_matrix) + 1e-12 * np.trace(normal_matrix) / len(normal_matrix))
-        accepted = False
-        while damping < 1e8:
-            step = np.linalg.solve(normal_matrix + damping * diagonal, gradient)
-            trial_dirs = directions + step[count : 2 * count, None] * first + step[2 * count :, None] * second
-            trial_dirs /= np.linalg.norm(trial_dirs, axis=1, keepdims=True)
-            trial = evaluate(trial_dirs, logits + step[:count])
-            if trial[-1] < cost:
-                gain = (cost - trial[-1]) / cost
-                directions, logits = trial_dirs, logits + step[:count]
-                kernel, slope, w, residual, cost = trial
-                damping = max(damping / 3.0, 1e-9)
-                small_gains = small_gains + 1 if gain < _RELATIVE_GAIN else 0
-                accepted = True
-                break
-            damping *= 4.0
-        if not accepted or small_gains >= 3 or cost == 0.0:
+        step = _step(normals, wanted, total, directions, logits, half_angle, cap, damping)
+        if step is None:
             break
-    return directions, w
+        directions, logits, cap, gain = step
+        small_gains = small_gains + 1 if gain < _RELATIVE_GAIN else 0
+        if small_gains >= 3:
+            break
+    return directions, _softmax(logits, total)
 
 
-def _project_to_simplex(values: np.ndarray, total: float) -> np.ndarray:
-    """Nearest point of ``{w ≥ 0, Σ w = total}`` (Duchi et al. 2008, fig. 1)."""
+def _fit_by_blocks(normals, wanted, total, directions, w, half_angle) -> tuple[np.ndarray, np.ndarray]:
+    """
+    Block coordinate descent: each sweep, one step on each block of nearby
+    lights (its share of the luminance kept), the others' irradiance held.
+    The sweeps alternate between two partitions, the second of the lights
+    turned by a fixed rotation, so that lights a boundary separates in one
+    mostly share a block in the other, and luminance flows between blocks.
+    Measured at N = 96–256 on the shared HDRIs and a synthetic sky: with a
+    single partition, even with a step on every luminance each sweep, the
+    worst case is 45 % above the error of the lights fitted together;
+    alternating, 12 %, and as good on average.
+    """
+    partitions = [_nearby(directions, GROUP_LIGHTS), _nearby(directions @ _TURN.T, GROUP_LIGHTS)]
+    dampings = [[_Damping(blocks=True) for _ in groups] for groups in partitions]
+    kernel, slope = cap_irradiance(directions @ normals.T, half_angle[:, None], slope=True)
+    order = np.arange(len(directions))  # lights in the current partition's order
+    for sweep in range(_ITERATIONS):
+        groups = partitions[sweep % 2]
+        # The lights reordered block by block, so that each block is a slice.
+        here = np.concatenate(groups)
+        where = np.argsort(order)[here]
+        directions, w, half_angle, order = directions[where], w[where], half_angle[where], here
+        kernel, slope = kernel[where], slope[where]
+        bounds = np.cumsum([0] + [len(group) for group in groups])
+        model, moved = w @ kernel, False
+        for a, b, damping in zip(bounds[:-1], bounds[1:], dampings[sweep % 2]):
+            share = float(w[a:b].sum())
+            others = model - w[a:b] @ kernel[a:b]
+            step = _step(normals, wanted - others, share, directions[a:b], np.log(np.maximum(w[a:b], share * 1e-12)),
+                         half_angle[a:b], (kernel[a:b], slope[a:b]), damping) if share > 0 else None
+            if step is not None:
+                directions[a:b], logits, (kernel[a:b], slope[a:b]), _ = step
+                w[a:b] = _softmax(logits, share)
+                model, moved = others + w[a:b] @ kernel[a:b], True
+        if not moved:
+            break
+    inverse = np.argsort(order)
+    return directions[inverse], w[inverse]
+
+
+#: The second partition's turn: any rotation far from the identity will do.
+_TURN = np.array([[0.36, 0.48, -0.8], [-0.8, 0.6, 0.0], [0.48, 0.64, 0.6]])
+
+
+def _nearby(directions: np.ndarray, size: int) -> list[np.ndarray]:
+    """Indices of the lights in blocks of at most ``size`` near each other: halved along the widest axis."""
+    blocks, done = [np.arange(len(directions))], []
+    while blocks:
+        block = blocks.pop(0)
+        if len(block) <= size:
+            done.append(block)
+            continue
+        points = directions[block]
+        axis = int(np.argmax(points.max(axis=0) - points.min(axis=0)))
+        ordered = block[np.argsort(points[:, axis], kind="stable")]
+        blocks[:0] = [ordered[: len(block) // 2], ordered[len(block) // 2 :]]
+    return done
+
+
+def _project_to_simplex(values: np.ndarray, totals: np.ndarray) -> np.ndarray:
+    """
+    Nearest point of ``{w ≥ 0, Σ w = total}`` to each column of ``values``
+    (Duchi et al. 2008, fig. 1); a column of total 0 is 0.
+    """
     if not np.all(np.isfinite(values)):
         return np.full_like(values, np.nan)  # refit_lights then keeps the median cut's lights
-    ordered = np.sort(values)[::-1]
-    excess = np.cumsum(ordered) - total
-    index = np.arange(1, len(values) + 1)
-    last = np.nonzero(ordered - excess / index > 0)[0][-1]
-    return np.maximum(values - excess[last] / (last + 1.0), 0.0)
+    ordered = -np.sort(-values, axis=0)
+    excess = np.cumsum(ordered, axis=0) - totals
+    # ordered_j > excess_j / j holds for j = 1 … ρ and no further: ρ is their count.
+    # (At least 1 for a column of total 0, whose projection is 0 anyway.)
+    rho = np.maximum(np.count_nonzero(ordered * np.arange(1, len(values) + 1)[:, None] > excess, axis=0), 1)
+    projected = np.maximum(values - excess[rho - 1, np.arange(values.shape[1])] / rho, 0.0)
+    return projected if np.all(totals > 0) else np.where(totals > 0, projected, 0.0)
 
 
-def _fit_weights(kernel: np.ndarray, wanted: np.ndarray, total: float, start: np.ndarray) -> np.ndarray:
+def _fit_weights(kernel: np.ndarray, wanted: np.ndarray, totals: np.ndarray, start: np.ndarray) -> np.ndarray:
     """
-    ``argmin ‖kernel·w − wanted‖²`` over ``w ≥ 0, Σ w = total``: a convex
-    problem, solved by accelerated projected gradient (FISTA, Beck &
-    Teboulle 2009) from ``start``, at cost O(K·N) per iteration.
+    ``argmin ‖kernel·w − wanted‖²`` over ``w ≥ 0, Σ w = totals`` for each
+    column (channel): a convex problem, solved by accelerated projected
+    gradient (FISTA, Beck & Teboulle 2009) from ``start``; through the Gram
+    matrix, O(N²) per iteration for the three channels.
     """
-    if len(start) == 1:
-        return np.array([total])
-    # Lipschitz constant of the gradient: ‖kernel‖₂², by power iteration.
-    vector = np.full(kernel.shape[1], 1.0 / math.sqrt(kernel.shape[1]))
+    if kernel.shape[1] == 1:
+        return np.where(totals > 0, totals, 0.0)[None, :]
+    gram, moment = kernel.T @ kernel, kernel.T @ wanted
+    # Lipschitz constant of the gradient: ‖kernel‖₂² = ‖gram‖₂, by power iteration.
+    vector = np.full(len(gram), 1.0 / math.sqrt(len(gram)))
     for _ in range(30):
-        image = kernel.T @ (kernel @ vector)
+        image = gram @ vector
         norm = float(np.linalg.norm(image))
         if norm == 0.0:
-            return _project_to_simplex(start, total)
+            return _project_to_simplex(start, totals)
         vector = image / norm
     step = 1.0 / (1.01 * norm)
-    w = _project_to_simplex(start, total)
+    w = _project_to_simplex(start, totals)
     momentum_point, t = w.copy(), 1.0
     for _ in range(_WEIGHT_ITERATIONS):
-        gradient = kernel.T @ (kernel @ momentum_point - wanted)
-        following = _project_to_simplex(momentum_point - step * gradient, total)
+        following = _project_to_simplex(momentum_point - step * (gram @ momentum_point - moment), totals)
         t_next = 0.5 * (1.0 + math.sqrt(1.0 + 4.0 * t * t))
         momentum_point = following + ((t - 1.0) / t_next) * (following - w)
         w, t = following, t_next
@@ -316,12 +347,7 @@ def refit_lights(
         else:
             start = illuminance
         kernel = cap_irradiance(normals @ directions.T, half_angle)
-        fitted = np.zeros_like(illuminance)
-        for channel in range(3):
-            if energy[channel] > 0:
-                fitted[:, channel] = _fit_weights(
-                    kernel, channels[:, channel], float(energy[channel]), start[:, channel]
-                )
+        fitted = _fit_weights(kernel, channels, energy, start)
     if not (np.all(np.isfinite(fitted)) and np.all(np.isfinite(directions))):
         return list(lights)  # a numerical failure must not cost the rig: keep the median cut's
     captured = float((fitted @ weights).sum())
@@ -346,21 +372,22 @@ def refit_environment(
 ) -> list[DistantLight]:
     """
     :func:`refit_lights` against the irradiance of ``rgb``, with a target
-    sized for the light count (kept in ``targets``, if given, for the next
-    fit of the same map and scale: the budget fits many N): up to :data:`MOVE_LIMIT` lights the
-    directions move too; above it only the weights are fitted (the cost of
-    moving grows as N², and many lights leave little to gain from it).
-    A map with fewer than :data:`MIN_TEXELS_PER_LIGHT` texels per light
-    keeps the median cut's lights: its regions are a handful of texels each,
-    already close to the point sources they stand for, and the target could
-    not be finer than the rig (real maps, 256×128 and up, are fitted up to
-    512 lights).
+    sized for the light count. ``targets``, if given, keeps the targets
+    (by map, scale, weights and size: one dict may serve several maps) and
+    their block sums for the next fit: the budget fits many N, and sizes
+    that come to the same blocks share their sums. Up to
+    :data:`MOVE_LIMIT` lights the directions move too; above it only the
+    weights are fitted (the cost of moving grows with N, and many lights
+    leave little to gain from it). A map with fewer than
+    :data:`MIN_TEXELS_PER_LIGHT` texels per light keeps the median cut's
+    lights: its regions are a handful of texels each, already close to the
+    point sources they stand for, and the target could not be finer than
+    the rig (real maps, 256×128 and up, are fitted up to 512 lights).
     """
     count = len(lights)
     height, width = rgb.shape[:2]
     if height * width < MIN_TEXELS_PER_LIGHT * count:
         return list(lights)
-    move = count <= MOVE_LIMIT
     # Measured on the samples: beyond 64 lights the fit needs more normals
     # than unknowns by a wider margin (2048 for up to 256 lights, else it
     # fits the normals rather than the sphere) and a finer target (its own
@@ -369,10 +396,5 @@ def refit_environment(
         normals, cells = FIT_NORMALS, TARGET_CELLS
     else:
         normals, cells = max(2 * FIT_NORMALS, 4 * count), 256 * count
-    target = None if targets is None else targets.get((normals, cells))
-    if target is None:
-        target = irradiance_target(rgb, scale=scale, luminance_weights=luminance_weights,
-                                   normals=fit_normals(normals), cells=cells)
-        if targets is not None:
-            targets[(normals, cells)] = target
-    return refit_lights(lights, target, move=move)
+    dome = DomeTargets.shared(targets, rgb, scale, luminance_weights)
+    return refit_lights(lights, dome.target(normals, cells), move=count <= MOVE_LIMIT)

@@ -28,24 +28,27 @@ One module per job:
 -   :mod:`~usdlightcut.evaluation.blocks` and
     :mod:`~usdlightcut.evaluation.directions`: the texels summed into blocks
     once for every truth (:class:`BlockSums`), both sides as point sources.
+-   :mod:`~usdlightcut.evaluation.cells` and
+    :mod:`~usdlightcut.evaluation.refinement`: the certified truths' cells
+    (:class:`Cells`), refined where a truth's bound needs it
+    (:class:`Refinement`, :class:`CertifiedTruth`).
 -   :mod:`~usdlightcut.evaluation.reference`: :class:`DomeReference`, the
     truths of the effects asked (its table :data:`TRUTHS`), computed once
     and measured against any rig; :func:`evaluate_lights` in one call.
 
-**Aggregation and its error.** The texture is summed into blocks
-(:func:`usdlightcut.core.projection.block_sums`). For diffuse each block keeps its
-vector irradiance ``M_b = Σ L Δω d``, so ``Σ_b max(0, n·M_b)`` is exact for
-every block wholly above or below the horizon of n; a block the horizon
-crosses errs by at most its energy times ``sin`` of its angular size, which
-bounds the error (``bound`` of :func:`environment_irradiance`: a worst case,
-far above the error itself). Glossy and shadow blocks are points at their
-energy centroid. Every truth is also computed with a quarter of the blocks
-(``aggregation`` in the report, ``quarterBlocksChange``): halving the block
-side leaves an error of change/(2ᵖ − 1), p the order, so the error left is
-at most the change itself (a first-order error such as a shadow edge
-crossing a block) and a third of it for a second-order one. Where the
-blocks are already single texels (small maps), the truth is exact up to the
-texel's own extent and the change reads 0.
+**Aggregation and its error.** The diffuse and shadow truths are
+certified (:mod:`~usdlightcut.evaluation.cells`): the texture is summed into
+cells, each with its vector irradiance ``M = Σ L Δω d`` and the cap of its
+texels (centre and angular radius); a cell's term is exact for every point
+whose boundary (a normal's horizon, the sphere's silhouette, the ground's
+horizon) misses the cap, and errs by at most what the cap holds beyond it
+otherwise; cells are split where that bound is largest until it meets the
+accuracy asked (``bound`` in ``aggregation``, relative to the texel sum).
+The glossy truth's blocks are points at their energy centroid, and it is
+also computed with a quarter of the blocks (``quarterBlocksChange``, an
+estimate: halving the block side leaves an error of change/(2ᵖ − 1), p the
+order). Where the blocks are already single texels (small maps), the truth
+is exact up to the texel's own extent and the change reads 0.
 
 The evaluator shares the irradiance maths with the fit it grades
 (:mod:`usdlightcut.core.irradiance`) but never imports the fit. This package
@@ -54,6 +57,8 @@ knows nothing of USD.
 
 from usdlightcut.core.effects import EFFECTS
 from usdlightcut.evaluation.blocks import BlockSums
+from usdlightcut.evaluation.cells import GRID_CELLS, Cells
+from usdlightcut.evaluation.refinement import CertifiedTruth, Refinement
 from usdlightcut.evaluation.diffuse import DIFFUSE_CELLS, DIFFUSE_NORMALS, environment_irradiance, lights_irradiance
 from usdlightcut.evaluation.directions import CONE_SAMPLES, sphere_normals
 from usdlightcut.evaluation.ggx_Walter2007 import ggx_reflectance
@@ -67,7 +72,14 @@ from usdlightcut.evaluation.glossy import (
     lights_glossy,
 )
 from usdlightcut.evaluation.metric import irradiance_error
-from usdlightcut.evaluation.reference import TRUTHS, DomeReference, evaluate_lights
+from usdlightcut.evaluation.reference import (
+    FINEST_ACCURACY,
+    REPORT_ACCURACY,
+    REPORT_SHARE,
+    TRUTHS,
+    DomeReference,
+    evaluate_lights,
+)
 from usdlightcut.evaluation.render_cost import RENDER_COST_CELLS, dome_samples_for_error
 from usdlightcut.evaluation.shadow import (
     SHADOW_AZIMUTHS,
@@ -106,5 +118,12 @@ __all__ = [
     "dome_samples_for_error",
     "DomeReference",
     "BlockSums",
+    "GRID_CELLS",
+    "Cells",
+    "CertifiedTruth",
+    "Refinement",
+    "REPORT_ACCURACY",
+    "REPORT_SHARE",
+    "FINEST_ACCURACY",
     "evaluate_lights",
 ]

@@ -40,6 +40,11 @@ class BlockSums:
         self.rgb = rgb
         self._sums: dict[int, tuple] = {}
 
+    @property
+    def finest(self) -> int | None:
+        """The smallest block side computed so far (None before any)."""
+        return min(self._sums, default=None)
+
     def __call__(self, block: int) -> tuple[np.ndarray, np.ndarray]:
         """``(energy, moment)`` of the blocks of side ``block``, shapes ``(B, 3)`` and ``(B, 3, 3)``."""
         if block not in self._sums:

@@ -5,7 +5,7 @@ The diffuse effect: irradiance on every normal
 -   :func:`environment_irradiance`: the dome's ``E(n) = ∫ L max(0, n·ω) dω``.
 -   :func:`lights_irradiance`: the lights', each a uniform cone.
 -   :class:`DiffuseTruth`: the dome's irradiance on :data:`DIFFUSE_NORMALS`
-    normals, against which rigs are measured.
+    normals, with a certified bound, against which rigs are measured.
 
 **Aggregation and its error.** Each block keeps its vector irradiance
 ``M_b = Σ L Δω d``, so ``Σ_b max(0, n·M_b)`` is exact for every block
@@ -22,9 +22,11 @@ import math
 
 import numpy as np
 
-from usdlightcut.core.irradiance import block_size, cap_irradiance, moment_irradiance
+from usdlightcut.core.irradiance import cap_irradiance, moment_irradiance
 from usdlightcut.core.rig import DistantLight
 from usdlightcut.evaluation.blocks import BlockSums, block_moments
+from usdlightcut.evaluation.cells import Cells
+from usdlightcut.evaluation.refinement import CertifiedTruth
 from usdlightcut.evaluation.directions import sphere_normals
 from usdlightcut.evaluation.effect import Dome, RigLighting
 from usdlightcut.evaluation.metric import irradiance_error
@@ -33,7 +35,8 @@ __all__ = ["DIFFUSE_NORMALS", "DIFFUSE_CELLS", "environment_irradiance", "lights
 
 #: Normals the diffuse effect is measured on.
 DIFFUSE_NORMALS = 1500
-#: Blocks of the texture for the diffuse truth.
+#: Blocks of the texture of :func:`environment_irradiance`'s default caller
+#: before the truth's cells were certified (kept for the benchmarks).
 DIFFUSE_CELLS = 1 << 17
 
 
@@ -116,30 +119,54 @@ def lights_irradiance(lights: list[DistantLight], normals: np.ndarray) -> np.nda
     return cap_irradiance(normals @ directions.T, half_angle) @ illuminance
 
 
-class DiffuseTruth:
+class _Horizons:
     """
-    The dome's irradiance on :data:`DIFFUSE_NORMALS` normals from blocks of
-    about ``fraction ×`` :data:`DIFFUSE_CELLS` (float32 products: rounding
-    1e-7 relative), checked against blocks twice as large.
+    Irradiance on each normal as a :class:`~usdlightcut.evaluation.cells.CellTruth`:
+    a cell's term ``max(0, n·M)`` per channel is exact unless the normal's
+    horizon crosses the cell's cap; then it errs by the smaller of the two
+    sides' sums, at most the luminance times ``sin`` of how deep the cap
+    reaches past the horizon on the side away from its centre.
     """
 
-    cells = DIFFUSE_CELLS
+    def __init__(self, normals: np.ndarray):
+        self.normals = normals  #: in the dome's frame
+        self.points = len(normals)
 
-    def __init__(self, dome: Dome, fraction: float):
-        height, width = dome.rgb.shape[:2]
+    def contributions(self, cells: Cells, point: np.ndarray, cell: np.ndarray) -> np.ndarray:
+        return np.maximum(np.einsum("pk,pck->pc", self.normals[point], cells.moment[cell]), 0.0)
+
+    def shares(self, cells: Cells, point: np.ndarray, cell: np.ndarray) -> np.ndarray:
+        return self._shares(np.einsum("pk,pk->p", self.normals[point], cells.centre[cell]), cells, cell)
+
+    def all_contributions(self, cells: Cells) -> np.ndarray:
+        return moment_irradiance(self.normals, cells.moment, single=True)
+
+    def all_shares(self, cells: Cells) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        cosine = self.normals @ cells.centre.T
+        point, cell = np.nonzero(np.abs(cosine) < np.sin(np.minimum(cells.radius, 0.5 * math.pi)))
+        share = self._shares(cosine[point, cell], cells, cell)
+        return point, cell, share
+
+    @staticmethod
+    def _shares(cosine: np.ndarray, cells: Cells, cell: np.ndarray) -> np.ndarray:
+        radius = cells.radius[cell]
+        # How far the cap reaches past the horizon on its far side: radius − |elevation of its centre|.
+        depth = np.maximum(0.0, radius - np.arcsin(np.minimum(np.abs(cosine), 1.0)))
+        return cells.luminance[cell] * np.where(radius < 0.5 * math.pi, np.sin(np.minimum(depth, 0.5 * math.pi)), 1.0)
+
+
+class DiffuseTruth(CertifiedTruth):
+    """
+    The dome's irradiance on :data:`DIFFUSE_NORMALS` normals, summed over
+    cells refined where a horizon crosses them until the certified bound
+    (:class:`usdlightcut.evaluation.refinement.Refinement`) is at most the dome's
+    ``accuracy``; the aggregation's ``bound`` is the one reached.
+    """
+
+    def __init__(self, dome: Dome, fraction: float, saved: dict | None = None):
         self.weights = dome.luminance_weights
         self.normals = sphere_normals(DIFFUSE_NORMALS)
-        block = block_size(height, width, int(DIFFUSE_CELLS * fraction))
-        at = dict(scale=dome.scale, rotation=dome.rotation, single=True, sums=dome.sums)
-        self.irradiance, bound = environment_irradiance(dome.rgb, self.normals, block=block, **at)
-        coarse, _ = environment_irradiance(dome.rgb, self.normals, block=2 * block, **at)
-        rms = float(np.sqrt(np.mean((self.irradiance @ self.weights) ** 2)))
-        self.aggregation = {
-            "quarterBlocksChange": irradiance_error(self.irradiance, coarse)["relRMS"],
-            # The bound is relative to the dome's energy; the error, to the RMS irradiance.
-            "bound": bound * dome.energy / rms if rms > 0 else 0.0,
-            "texelsPerBlock": block,
-        }
+        self._certify(dome, _Horizons(self.normals @ dome.rotation), saved)  # n·(R m) = (Rᵀn)·m
 
     def measure(self, rig: RigLighting, report: dict) -> dict:
         """``diffuse``: the lights' irradiance plus the dome's diffuse share, against the truth."""

@@ -7,8 +7,14 @@ named in its table of effects, that
 
 -   is made from a :class:`Dome` and a fraction of its default block count
     (``cells``): it computes the dome's truth once, and its
-    ``aggregation`` (what a quarter of the blocks changes, how many texels
-    a block holds), or None if it has none;
+    ``aggregation``, or None if it has none: a certified truth refines its
+    cells until its ``bound`` is at most :attr:`Dome.accuracy` (and says
+    ``certified``); another says what a quarter of its blocks changes
+    (``quarterBlocksChange``, an estimate); both say how many texels a
+    block of their grid holds;
+-   ``saved()``: its result (arrays, and the ``aggregation``), which
+    ``__init__`` takes back as ``saved`` instead of computing it again (a
+    cache of truths: :meth:`DomeReference.saved`);
 -   ``measure(rig, report)``: the error of a :class:`RigLighting` against
     that truth, as entries of the report (the report so far is given, so
     that the render cost can read the diffuse error just measured).
@@ -41,6 +47,7 @@ class Dome:
     energy: float  #: its luminance ``∫ Y dω``, in float64 from the texels
     up: np.ndarray  #: the world's up (the ground normal of the shadow case)
     glossy_alpha: tuple  #: GGX roughnesses α of the glossy effect
+    accuracy: float = 1e-3  #: the certified bound a certified truth refines to, relative
 
     @property
     def options(self) -> dict:
@@ -63,8 +70,11 @@ class Truth(Protocol):
     """The dome's truth of one effect, against which rigs are measured."""
 
     cells: int
+    certified: bool  #: whether ``aggregation`` holds a certified ``bound`` (refined to the dome's accuracy)
     aggregation: dict | None
 
-    def __init__(self, dome: Dome, fraction: float) -> None: ...
+    def __init__(self, dome: Dome, fraction: float, saved: dict | None = None) -> None: ...
+
+    def saved(self) -> dict: ...
 
     def measure(self, rig: RigLighting, report: dict) -> dict: ...

@@ -95,14 +95,19 @@ class GlossyTruth:
     """
 
     cells = GLOSSY_CELLS
+    certified = False
 
-    def __init__(self, dome: Dome, fraction: float):
+    def __init__(self, dome: Dome, fraction: float, saved: dict | None = None):
         height, width = dome.rgb.shape[:2]
         self.weights = dome.luminance_weights
         self.configurations = glossy_configurations()
         alphas = tuple(sorted({float(alpha) for alpha in dome.glossy_alpha}))
         if not alphas or min(alphas) <= 0 or max(alphas) > 1:
             raise ValueError(f"GGX roughness must be in (0, 1], got {dome.glossy_alpha}")
+        if saved is not None:
+            self.radiance = {alpha: saved[f"radiance {alpha!r}"] for alpha in alphas}
+            self.aggregation = saved["aggregation"]
+            return
         cells = int(GLOSSY_CELLS * fraction)
         self.radiance, worst = {}, 0.0
         for alpha in alphas:
@@ -110,7 +115,13 @@ class GlossyTruth:
                                                       **dome.options)
             coarse = environment_glossy(dome.rgb, *self.configurations, alpha, cells=cells // 4, **dome.options)
             worst = max(worst, irradiance_error(self.radiance[alpha], coarse)["relRMS"])
-        self.aggregation = {"quarterBlocksChange": worst, "texelsPerBlock": block_size(height, width, cells)}
+        self.aggregation = {"quarterBlocksChange": worst, "certified": False,
+                            "texelsPerBlock": block_size(height, width, cells)}
+
+    def saved(self) -> dict:
+        """What :meth:`__init__` takes back as ``saved`` instead of computing the truth again."""
+        return {**{f"radiance {alpha!r}": value for alpha, value in self.radiance.items()},
+                "aggregation": self.aggregation}
 
     def measure(self, rig: RigLighting, report: dict) -> dict:
         """``glossy``: per roughness, the specular lights plus the dome's specular share, against the truth."""

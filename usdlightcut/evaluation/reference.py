@@ -13,6 +13,7 @@ This module knows nothing of USD.
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -23,13 +24,28 @@ from usdlightcut.core.irradiance import block_size
 from usdlightcut.core.projection.latlong import row_solid_angles
 from usdlightcut.core.rig import DistantLight
 from usdlightcut.evaluation.blocks import BlockSums
+from usdlightcut.evaluation.cells import PYRAMID_CELLS
 from usdlightcut.evaluation.diffuse import DiffuseTruth
 from usdlightcut.evaluation.effect import Dome, RigLighting
 from usdlightcut.evaluation.glossy import GLOSSY_ROUGHNESS, GlossyTruth
 from usdlightcut.evaluation.render_cost import RenderCostTruth
 from usdlightcut.evaluation.shadow import ShadowTruth
 
-__all__ = ["TRUTHS", "DomeReference", "evaluate_lights"]
+__all__ = ["TRUTHS", "REPORT_ACCURACY", "REPORT_SHARE", "FINEST_ACCURACY", "DomeReference", "evaluate_lights"]
+
+#: The certified bound the truths start from, relative: coarse, as a report
+#: then tightens each to the error it measures (the budget asks a tenth of
+#: its tolerance instead).
+REPORT_ACCURACY = 1e-2
+
+#: Measuring a rig (``--report``, ``evaluate``), a certified truth is refined
+#: until its bound is at most this share of the error it reports, so that
+#: the error's digits that are printed are the rig's, not the truth's ...
+REPORT_SHARE = 0.1
+
+#: ... but not below this bound: a rig as good as the texels themselves is
+#: reported as such.
+FINEST_ACCURACY = 1e-5
 
 #: Each effect of :data:`usdlightcut.core.effects.EFFECTS` and its truths
 #: (:class:`usdlightcut.evaluation.effect.Truth`), computed and measured in
@@ -41,6 +57,28 @@ TRUTHS = {
     "glossy": (GlossyTruth,),
     "shadow": (ShadowTruth,),
 }
+
+
+def _unpacked(saved: dict, effects: tuple) -> dict:
+    """:meth:`DomeReference.saved`'s arrays back by effect and truth; ValueError if some are missing."""
+    restored: dict = {"energy": float(np.asarray(saved["energy"]).ravel()[0])} if "energy" in saved else {}
+    for effect in effects:
+        restored[effect] = [{} for _ in TRUTHS[effect]]
+    for key, value in saved.items():
+        effect, _, rest = key.partition("/")
+        if effect in restored and effect != "energy":
+            index, _, name = rest.partition("/")
+            restored[effect][int(index)][name] = (json.loads(bytes(value).decode()) if name == "aggregation"
+                                                  else value)
+    if "energy" not in restored or any(not part or "aggregation" not in part and index == 0
+                                       for effect in effects for index, part in enumerate(restored[effect])):
+        raise ValueError("the saved truths do not hold every effect asked")
+    return restored
+
+
+def _cells(truth, fraction: float) -> int:
+    """The block count a truth's grid starts from: a certified truth's own, refined as it needs."""
+    return truth.cells if getattr(truth, "certified", False) else int(truth.cells * fraction)
 
 
 class DomeReference:
@@ -65,13 +103,32 @@ class DomeReference:
     glossy_alpha
         GGX roughnesses α of the glossy effect (default
         :data:`GLOSSY_ROUGHNESS`; a scene's, see :mod:`usdlightcut.budget`).
+    accuracy
+        The certified bound (relative) to which the diffuse and shadow
+        truths refine their cells (:mod:`usdlightcut.evaluation.cells`);
+        ``aggregation`` reports the bound each reached.
     blocks
-        Fraction of the default block counts (:data:`DIFFUSE_CELLS`, …),
-        or a dict of them by effect: ``0.25`` is 4× faster and leaves about
-        2× the aggregation error, which ``aggregation`` reports as always,
+        For the truths without a certified bound (glossy): a fraction of
+        their default block count (:data:`GLOSSY_CELLS`), or a dict of them
+        by effect: ``0.25`` is 4× faster and leaves about 2× the aggregation
+        error, which ``aggregation`` estimates (``quarterBlocksChange``),
         with ``texelsPerBlock`` (1: the truth is the texture's own texels).
 
-    The diffuse truth uses float32 products (rounding 1e-7 relative).
+    tighten
+        When measuring a rig, refine each certified truth until its bound
+        is at most this share of the error it reports (down to
+        :data:`FINEST_ACCURACY`); None: the bound stays ``accuracy``'s.
+    energy
+        The dome's luminance ``∫ Y dω`` when the caller has it in float64
+        already (an energy table's total), instead of another pass over the
+        texels.
+    saved
+        What :meth:`saved` gave for the same dome and options (a cache's
+        entry): the truths are taken from it instead of computed. Raises
+        ValueError if it does not hold them.
+
+    The diffuse truth's dense sums use float32 products (rounding 1e-7
+    relative).
     """
 
     def __init__(
@@ -84,30 +141,69 @@ class DomeReference:
         up: np.ndarray = np.array([0.0, 1.0, 0.0]),
         effects=EFFECTS,
         glossy_alpha=GLOSSY_ROUGHNESS,
+        accuracy: float = REPORT_ACCURACY,
         blocks: float | dict = 1.0,
+        saved: dict | None = None,
+        tighten: float | None = REPORT_SHARE,
+        energy: float | None = None,
     ):
         unknown = sorted(set(effects) - set(EFFECTS))
         if unknown:
             raise ValueError(f"unknown effect {unknown[0]!r}; choose from {', '.join(EFFECTS)}")
         self.effects = tuple(effect for effect in EFFECTS if effect in effects)
+        self.tighten = tighten
         self.weights = np.asarray(luminance_weights, np.float64)
         scale = np.asarray(scale, np.float64)
         height, width = rgb.shape[:2]
         fraction = blocks if isinstance(blocks, dict) else dict.fromkeys(EFFECTS, blocks)
         fraction = {effect: float(fraction.get(effect, 1.0)) for effect in EFFECTS}
-        # One pass over the texels at the finest block any truth needs; the rest are sums of those.
+        if not accuracy > 0:
+            raise ValueError(f"accuracy must be positive, got {accuracy}")
+        restored = _unpacked(saved, self.effects) if saved is not None else None
         sums = BlockSums(rgb)
-        if self.effects:
-            sums(min(block_size(height, width, int(TRUTHS[effect][0].cells * fraction[effect]))
-                     for effect in self.effects))
-        # In float64 from the texels: the energy ratio is checked to 1e-6.
-        totals = row_solid_angles(height, width) @ rgb.sum(axis=1, dtype=np.float64)
-        self.energy = float(totals @ (scale * self.weights))
+        if restored is None:
+            # One pass over the texels, at the finest block any truth starts from or refines through
+            # (the certified truths' quarters come from the blocks down to PYRAMID_CELLS); every coarser
+            # block is summed from it, so a truth's sums never depend on which other effects were asked.
+            if self.effects:
+                sums(min([block_size(height, width, PYRAMID_CELLS)]
+                         + [block_size(height, width, _cells(TRUTHS[effect][0], fraction[effect]))
+                            for effect in self.effects]))
+            if energy is None:  # in float64 from the texels: the energy ratio is checked to 1e-6
+                totals = row_solid_angles(height, width) @ rgb.sum(axis=1, dtype=np.float64)
+                energy = float(totals @ (scale * self.weights))
+            self.energy = float(energy)
+        else:
+            self.energy = restored.pop("energy")
         dome = Dome(rgb, scale, np.asarray(rotation, np.float64), self.weights, sums, self.energy,
-                    np.asarray(up, np.float64), tuple(glossy_alpha))
-        self.truths = {effect: tuple(truth(dome, fraction[effect]) for truth in TRUTHS[effect])
-                       for effect in self.effects}
-        self.aggregation = {effect: truths[0].aggregation for effect, truths in self.truths.items()}
+                    np.asarray(up, np.float64), tuple(glossy_alpha), float(accuracy))
+        try:
+            self.truths = {
+                effect: tuple(truth(dome, fraction[effect], None if restored is None else restored[effect][index])
+                              for index, truth in enumerate(TRUTHS[effect]))
+                for effect in self.effects
+            }
+        except KeyError as missing:
+            raise ValueError(f"the saved truths lack {missing}") from None
+
+    @property
+    def aggregation(self) -> dict:
+        """Each effect's truth's own error (its ``aggregation``), as refined so far."""
+        return {effect: truths[0].aggregation for effect, truths in self.truths.items()}
+
+    def saved(self) -> dict[str, np.ndarray]:
+        """
+        Every truth's result as named numeric arrays (a cache's entry; its
+        ``aggregation`` as JSON bytes), which ``saved=`` takes back.
+        """
+        arrays = {"energy": np.array([self.energy])}
+        for effect, truths in self.truths.items():
+            for index, truth in enumerate(truths):
+                for name, value in truth.saved().items():
+                    key = f"{effect}/{index}/{name}"
+                    arrays[key] = (np.frombuffer(json.dumps(value, sort_keys=True).encode(), np.uint8)
+                                   if name == "aggregation" else np.asarray(value, np.float64))
+        return arrays
 
     def evaluate(
         self,
@@ -145,11 +241,24 @@ class DomeReference:
         rig = RigLighting(lights, lights if specular_lights is None else specular_lights, dome_diffuse, dome_specular)
         carried = sum(float(light.illuminance @ self.weights) for light in lights)
         report: dict = {"energy": carried / self.energy if self.energy > 0 else math.nan}
-        for truths in self.truths.values():
+        for effect, truths in self.truths.items():
             for truth in truths:
                 report.update(truth.measure(rig, report))
+            for _ in range(3):  # a round or two: the error moves by less than the bound it had
+                target = self._tightened(truths[0], report.get(effect))
+                if target is None or not truths[0].tighten(target):
+                    break
+                for truth in truths:
+                    report.update(truth.measure(rig, report))
         report["aggregation"] = self.aggregation
         return report
+
+    def _tightened(self, truth, error: dict | None) -> float | None:
+        """The accuracy a certified truth must be refined to for the error it measured, or None."""
+        if not (self.tighten and getattr(truth, "certified", False) and error and "relRMS" in error):
+            return None
+        target = max(self.tighten * error["relRMS"], FINEST_ACCURACY)
+        return 0.9 * target if truth.aggregation["bound"] > target else None
 
 
 def evaluate_lights(rgb: np.ndarray, lights: list[DistantLight], *, effects=EFFECTS, **options) -> dict:

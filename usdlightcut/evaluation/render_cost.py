@@ -27,14 +27,16 @@ import math
 
 import numpy as np
 
+from usdlightcut.evaluation.cells import GRID_CELLS
 from usdlightcut.evaluation.diffuse import DIFFUSE_NORMALS
 from usdlightcut.evaluation.directions import dome_points, sphere_normals
 from usdlightcut.evaluation.effect import Dome, RigLighting
 
 __all__ = ["RENDER_COST_CELLS", "dome_samples_for_error", "RenderCostTruth"]
 
-#: Blocks for the variance of dome sampling (a ratio, not a small error).
-RENDER_COST_CELLS = 1 << 13
+#: Blocks for the variance of dome sampling (a ratio, not a small error):
+#: the certified truths' grid, so that no other pass over the texels is made.
+RENDER_COST_CELLS = GRID_CELLS
 
 
 def _sampling_moments(rgb, normals, *, scale, rotation, luminance_weights, cells=RENDER_COST_CELLS, sums=None):
@@ -83,11 +85,19 @@ class RenderCostTruth:
     """
 
     cells = RENDER_COST_CELLS
+    certified = False
     aggregation = None
 
-    def __init__(self, dome: Dome, fraction: float):
+    def __init__(self, dome: Dome, fraction: float, saved: dict | None = None):
+        if saved is not None:
+            self.moments = (saved["mean"], saved["second"])
+            return
         self.moments = _sampling_moments(dome.rgb, sphere_normals(DIFFUSE_NORMALS), cells=RENDER_COST_CELLS,
                                          **dome.options)
+
+    def saved(self) -> dict:
+        """What :meth:`__init__` takes back as ``saved`` instead of computing the moments again."""
+        return {"mean": self.moments[0], "second": self.moments[1]}
 
     def measure(self, rig: RigLighting, report: dict) -> dict:
         """``renderCost``: the lights, and the dome samples for the diffuse error just measured."""

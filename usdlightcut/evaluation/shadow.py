@@ -22,7 +22,8 @@ import math
 import numpy as np
 
 from usdlightcut.core.geometry import tangent_frame, unit
-from usdlightcut.core.irradiance import block_size
+from usdlightcut.evaluation.cells import Cells
+from usdlightcut.evaluation.refinement import CertifiedTruth
 from usdlightcut.evaluation.directions import CONE_SAMPLES, dome_points, light_points
 from usdlightcut.evaluation.effect import Dome, RigLighting
 from usdlightcut.evaluation.metric import irradiance_error
@@ -80,26 +81,78 @@ def lights_shadow(lights, points, up, centre, *, samples=CONE_SAMPLES):
     return _shadowed_irradiance(points, up, centre, *light_points(lights, samples))
 
 
-class ShadowTruth:
+class _Silhouettes:
+    """
+    The ground's irradiance at each point as a
+    :class:`~usdlightcut.evaluation.cells.CellTruth`. A cell's term is
+    ``max(0, up·M)`` per channel where its cap lies wholly outside the cone
+    the sphere subtends (exact but across the ground's horizon, where it
+    errs as a diffuse cell does), 0 where wholly inside (exact), and half of
+    it where the sphere's silhouette crosses the cap: the texels' true sum
+    lies between 0 and the cell's whole lit term, so half errs by at most
+    half of that, plus what lies below the horizon.
+    """
+
+    def __init__(self, points, up, centre, rotation, weights):
+        self.weights = np.abs(weights)
+        to_centre = centre - points
+        distance = np.linalg.norm(to_centre, axis=1)
+        # Frame of the dome: d·(R u) = (Rᵀd)·u.
+        self.axis = (to_centre / distance[:, None]) @ rotation
+        self.cone = np.arcsin(np.minimum(1.0, 1.0 / distance))  # the unit sphere's angular radius
+        self.up = up @ rotation
+        self.points = len(points)
+
+    def _geometry(self, cells: Cells, point: np.ndarray, cell: np.ndarray):
+        """Per pair: cap radius, angle from the cone's axis, elevation above the ground."""
+        radius = np.minimum(cells.radius[cell], 0.5 * math.pi)
+        angle = np.arccos(np.clip(np.einsum("pk,pk->p", self.axis[point], cells.centre[cell]), -1.0, 1.0))
+        elevation = np.arcsin(np.clip(cells.centre[cell] @ self.up, -1.0, 1.0))
+        return radius, angle, elevation
+
+    def contributions(self, cells: Cells, point: np.ndarray, cell: np.ndarray) -> np.ndarray:
+        radius, angle, _ = self._geometry(cells, point, cell)
+        visible = np.where(angle - radius > self.cone[point], 1.0,
+                           np.where(angle + radius < self.cone[point], 0.0, 0.5))
+        return visible[:, None] * np.maximum(np.einsum("k,pck->pc", self.up, cells.moment[cell]), 0.0)
+
+    def shares(self, cells: Cells, point: np.ndarray, cell: np.ndarray) -> np.ndarray:
+        radius, angle, elevation = self._geometry(cells, point, cell)
+        across_silhouette = np.abs(angle - self.cone[point]) <= radius
+        # What of the cap may lie on the horizon's other side than its centre: at most this deep.
+        beyond = np.sin(np.maximum(0.0, radius - np.abs(elevation)))
+        across_horizon = (np.abs(elevation) < radius) & (angle > self.cone[point])
+        lit = np.maximum(np.einsum("k,pck->pc", self.up, cells.moment[cell]), 0.0) @ self.weights
+        return np.where(across_silhouette, 0.5 * lit + cells.luminance[cell] * beyond,
+                        np.where(across_horizon, cells.luminance[cell] * beyond, 0.0))
+
+    def _every_pair(self, cells: Cells) -> tuple[np.ndarray, np.ndarray]:
+        return np.divmod(np.arange(self.points * len(cells)), len(cells))
+
+    def all_contributions(self, cells: Cells) -> np.ndarray:
+        point, cell = self._every_pair(cells)
+        terms = self.contributions(cells, point, cell)
+        return np.stack([np.bincount(point, terms[:, c], self.points) for c in range(3)], axis=1)
+
+    def all_shares(self, cells: Cells) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        point, cell = self._every_pair(cells)
+        share = self.shares(cells, point, cell)
+        return point[share > 0], cell[share > 0], share[share > 0]
+
+
+class ShadowTruth(CertifiedTruth):
     """
     The ground's irradiance under the dome at :func:`ground_points` of
-    :attr:`Dome.up`, from about ``fraction ×`` :data:`SHADOW_CELLS` blocks,
-    checked against a quarter of them.
+    :attr:`Dome.up`, summed over cells refined where the sphere's silhouette
+    or the ground's horizon crosses them until the certified bound is at
+    most the dome's ``accuracy``.
     """
 
-    cells = SHADOW_CELLS
-
-    def __init__(self, dome: Dome, fraction: float):
-        height, width = dome.rgb.shape[:2]
+    def __init__(self, dome: Dome, fraction: float, saved: dict | None = None):
         self.weights = dome.luminance_weights
         self.up = unit(dome.up)
         self.points, self.centre = ground_points(self.up)
-        cells = int(SHADOW_CELLS * fraction)
-        self.irradiance = environment_shadow(dome.rgb, self.points, self.up, self.centre, cells=cells,
-                                             **dome.options)
-        coarse = environment_shadow(dome.rgb, self.points, self.up, self.centre, cells=cells // 4, **dome.options)
-        self.aggregation = {"quarterBlocksChange": irradiance_error(self.irradiance, coarse)["relRMS"],
-                            "texelsPerBlock": block_size(height, width, cells)}
+        self._certify(dome, _Silhouettes(self.points, self.up, self.centre, dome.rotation, self.weights), saved)
 
     def measure(self, rig: RigLighting, report: dict) -> dict:
         """``shadow``: the lights plus the dome's diffuse share, against the truth."""

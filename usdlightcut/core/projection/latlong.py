@@ -237,8 +237,14 @@ def block_sums(rgb: np.ndarray, row_weights: np.ndarray, block: int) -> tuple[np
         rgb = np.pad(rgb, ((0, 0), (0, pad), (0, 0)))
     offset = (2.0 * np.pi / width) * np.arange(block)
     basis = np.stack([np.ones(block), np.cos(offset), np.sin(offset)], axis=1).astype(rgb.dtype)
-    # (H, columns, channels, block) @ (block, 3): Σ over the block with [1, cos δ, sin δ].
-    reduced = np.matmul(rgb.reshape(height, columns, block, channels).transpose(0, 1, 3, 2), basis)
+    # Σ over the block with [1, cos δ, sin δ], every channel at once: the texels of a block row are
+    # contiguous, so one matrix product (H·columns, block·channels) @ (block·channels, channels·3) with
+    # the basis spread over the channels does it (a BLAS product, not millions of tiny ones).
+    spread = np.zeros((block, channels, channels, 3), rgb.dtype)
+    for channel in range(channels):
+        spread[:, channel, channel, :] = basis
+    reduced = (np.ascontiguousarray(rgb).reshape(height * columns, block * channels)
+               @ spread.reshape(block * channels, channels * 3)).reshape(height, columns, channels, 3)
     reduced = reduced.astype(np.float64) * np.asarray(row_weights, np.float64)[:, None, None, None]
     start = column_azimuths(width)[::block][:columns]
     sin0, cos0 = np.sin(start)[None, :, None], np.cos(start)[None, :, None]

@@ -126,8 +126,10 @@ def luminance_energy(
     height, width = rgb.shape[:2]
     table = np.zeros((height + 1, width + 1), dtype=np.float64)
     weights = np.asarray(weights, dtype=np.float64)
-    # Blocks of ~64K texels keep the temporaries in cache; each block's row
-    # prefix sums are taken while it is there, the column sums once at the end.
+    # One pass, in blocks of ~64K texels that stay in cache: each block's row
+    # prefix sums, then its column sums carried on from the row above it
+    # (added to its first row first, so that every sum is the one a single
+    # cumsum down the whole table makes, to the last bit).
     step = max(1, (1 << 16) // max(width, 1))
     for start in range(0, height, step):
         stop = min(height, start + step)
@@ -138,6 +140,6 @@ def luminance_energy(
         out += block[..., 2] * weights[2]
         out *= solid_angles[start:stop, None]
         np.cumsum(out, axis=1, out=out)
-    body = table[1:, 1:]
-    np.cumsum(body, axis=0, out=body)
+        out[0] += table[start, 1:]
+        np.cumsum(out, axis=0, out=out)
     return SummedAreaTable(table)
