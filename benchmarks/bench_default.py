@@ -339,12 +339,13 @@ def main(argv=None) -> int:
         product = write_product_shot(folder, sky_half)
         product_floor = floor_seconds(product, sky_half, folder, args.repeat, caches)
         case = new_case(f"2. product shot, {width}x{width // 2} sky, default", "<= 2x", 2.0)
+        made_before = len(caches.made)
         conversion_case(case, product, [], product_floor, args.repeat, caches.fresh)
         print_case(case)
 
-        # 3. Warm: only once some cold run above has left a cache behind (today none does).
+        # 3. Warm: the cache the last cold run of case 2 filled (not another case's).
         case = new_case("3. the same, warm dome cache", "<= 1.2x", 1.2)
-        warm = caches.filled()
+        warm = caches.made[-1] if len(caches.made) > made_before and any(os.scandir(caches.made[-1])) else None
         if warm:
             conversion_case(case, product, [], product_floor, args.repeat, warm)
         else:

@@ -153,8 +153,8 @@ def cut_environment(
         The method's regions for ``n``, if already cut (a refined cut, see
         :func:`usdlightcut.core.sampling.refinable_sampler`).
     fit_targets
-        A dict to keep the irradiance fit's targets in, across calls on the
-        same map and scale (:func:`usdlightcut.core.fit.refit_environment`).
+        A dict of what the cut (region statistics) and the fit (its targets)
+        keep across calls on one map, keyed by the map, scale and weights.
 
     Examples
     --------
@@ -181,7 +181,7 @@ def cut_environment(
 
     start = perf_counter()
     lights = lights_from_regions(
-        rgb, regions, scale=scale, luminance_weights=luminance_weights, angle=angle
+        rgb, regions, scale=scale, luminance_weights=luminance_weights, angle=angle, memo=fit_targets
     )
     timings["region statistics"] = perf_counter() - start
     if spec.refit:
