@@ -91,6 +91,19 @@ class Step:
     result: object = field(default=None, repr=False)
 
 
+def _measured_step(measure: Callable, n: int, margins: dict[str, float]) -> Step:
+    """
+    The :class:`Step` of ``measure(n)``: its bound is the largest error plus
+    what the truth may be off by, since a truth off by β (relative) moves a
+    relRMS r by at most β·(1 + r).
+    """
+    start = perf_counter()
+    errors, result = measure(n)
+    bound = max((error + margins.get(effect.split(" ")[0], 0.0) * (1.0 + error) for effect, error in errors.items()),
+                default=0.0)
+    return Step(n, errors, bound, perf_counter() - start, result)
+
+
 def smallest_n(
     measure: Callable[[int], tuple[dict[str, float], object]],
     tolerance: float,
@@ -127,12 +140,7 @@ def smallest_n(
     margins = margins or {}
     steps: list[Step] = []
     for n in ladder:
-        start = perf_counter()
-        errors, result = measure(n)
-        # A truth off by β (relative) moves a relRMS r by at most β·(1 + r).
-        bound = max((error + margins.get(effect.split(" ")[0], 0.0) * (1.0 + error) for effect, error in errors.items()),
-                    default=0.0)
-        step = Step(n, errors, bound, perf_counter() - start, result)
+        step = _measured_step(measure, n, margins)
         steps.append(step)
         if on_step:
             on_step(step)
@@ -203,12 +211,7 @@ def bracketed_n(
     steps: list[Step] = []
 
     def at(index: int) -> Step:
-        start = perf_counter()
-        errors, result = measure(ladder[index])
-        # A truth off by β (relative) moves a relRMS r by at most β·(1 + r).
-        bound = max((error + margins.get(effect.split(" ")[0], 0.0) * (1.0 + error)
-                     for effect, error in errors.items()), default=0.0)
-        steps.append(Step(ladder[index], errors, bound, perf_counter() - start, result))
+        steps.append(_measured_step(measure, ladder[index], margins))
         return steps[-1]
 
     index = next((i for i, n in enumerate(ladder) if n >= first), len(ladder) - 1)
