@@ -38,7 +38,8 @@ from usdlightcut import cut_environment
 from usdlightcut.core.colour import BT709_LUMINANCE
 from usdlightcut.core.cut import energy_table
 from usdlightcut.core.fit import refit_environment
-from usdlightcut.core.lights import RegionStatistics, _statistics, _texel_row_sums, lights_from_regions
+from usdlightcut.core.lights import lights_from_regions
+from usdlightcut.core.region_statistics import RegionStatistics, _statistics, _texel_row_sums
 from usdlightcut.core.rig import Region
 from usdlightcut.core.sampling import refinable_sampler
 

@@ -38,7 +38,7 @@ RANKS = {
     **dict.fromkeys(("texture", "usd", "writers"), 2),
     "evaluation": 3,
     "budget": 4,
-    **dict.fromkeys(("environment", "options"), 5),
+    **dict.fromkeys(("environment", "options", "cut_cache"), 5),
     **dict.fromkeys(("outputs", "conversion", "residual_rig"), 6),
     "convert": 7,
     "pipeline": 8,

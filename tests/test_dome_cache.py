@@ -19,6 +19,7 @@ from pxr import Gf, Usd, UsdGeom
 
 from conftest import make_dome_stage, sun_sky_map, write_rgb_exr
 from usdlightcut import convert
+from usdlightcut.cut_cache import FROM_CACHE
 
 
 def shaded_stage(folder) -> str:
@@ -96,12 +97,28 @@ def test_a_warm_run_reads_the_choice_back_and_writes_the_same_bytes(tmp_path, st
     first = cold_run.result
     assert first.budget["cache"] == "none" and {"diffuse", "shadow"} <= set(first.plan.effects)
     filled = cold_run.cache
-    assert len(entries(filled, "truth")) == len(entries(filled, "choice")) == len(entries(filled, "energy-table")) == 1
+    assert len(entries(filled, "truth")) == len(entries(filled, "choice")) == 1
+    # One cut per N the search tried, each kept; no energy table (a warm run needs none).
+    assert len(entries(filled, "cut")) == len({step["n"] for step in first.budget["steps"]}) >= 2
+    assert not entries(filled, "energy-table")
     second = convert(stage, output=str(tmp_path / "warm.usda"))
     assert second.budget["cache"] == "choice" and "dome truth" not in second.timings
+    # The chosen cut read back: no table made, nothing cut or fitted.
+    assert not {"energy table", "cut", "region statistics", "irradiance fit"} & set(second.timings)
     assert cold_run.uncached.budget["cache"] == "none"
     assert cold_run.rig == (tmp_path / "warm.usda").read_bytes() == cold_run.uncached_rig
     assert second.budget["n"] == first.budget["n"] and second.budget["errors"] == first.budget["errors"]
+
+
+def test_a_fixed_n_is_read_back_from_the_cut_it_kept(tmp_path, stage, cold):
+    first = convert(stage, n=8, output=str(tmp_path / "first.usda"))
+    assert {"energy table", "cut", "irradiance fit"} <= set(first.timings) and len(entries(cold, "cut")) == 1
+    second = convert(stage, n=8, output=str(tmp_path / "second.usda"))
+    assert FROM_CACHE in second.timings and not {"energy table", "cut", "irradiance fit"} & set(second.timings)
+    assert (tmp_path / "first.usda").read_bytes() == (tmp_path / "second.usda").read_bytes()
+    # Another N is a miss: cut (its table made again), and kept beside the first.
+    third = convert(stage, n=12, output=str(tmp_path / "third.usda"))
+    assert "energy table" in third.timings and len(entries(cold, "cut")) == 2
 
 
 def test_another_ceiling_on_n_reuses_the_truth_not_the_choice(tmp_path, stage, cold_run, warm):
@@ -112,14 +129,14 @@ def test_another_ceiling_on_n_reuses_the_truth_not_the_choice(tmp_path, stage, c
 
 @pytest.mark.parametrize("damage", ["truncated", "flipped"])
 def test_a_damaged_entry_is_computed_again_never_trusted(tmp_path, stage, cold_run, warm, damage):
-    for kind in ("choice", "truth", "energy-table"):
-        (path,) = entries(warm, kind)
-        data = bytearray(open(path, "rb").read())
-        if damage == "truncated":
-            data = data[: len(data) // 2]
-        else:
-            data[len(data) // 2] ^= 0x40
-        open(path, "wb").write(bytes(data))
+    for kind in ("choice", "truth", "cut"):
+        for path in entries(warm, kind):
+            data = bytearray(open(path, "rb").read())
+            if damage == "truncated":
+                data = data[: len(data) // 2]
+            else:
+                data[len(data) // 2] ^= 0x40
+            open(path, "wb").write(bytes(data))
     again = convert(stage, output=str(tmp_path / "again.usda"))
     assert again.budget["cache"] == "none" and "dome truth" in again.timings
     assert (tmp_path / "again.usda").read_bytes() == cold_run.rig

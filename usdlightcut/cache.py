@@ -2,10 +2,10 @@
 A store of named numpy arrays across runs: :class:`ArrayCache`
 ===============================================================
 
-What a dome costs to prepare (its energy table, its truths) depends only on
+What a dome costs to prepare (its truths, its rigs) depends only on
 the dome, so a re-run, ``check``, ``publish`` or another shot lit by the same
 HDRI can read it back instead. This module knows nothing of domes: it keeps
-named arrays under a *kind* (``"energy-table"``) and a *key*, a dict of JSON
+named arrays under a *kind* (``"truth"``) and a *key*, a dict of JSON
 values (the dome's hash, the parameters, and the release and algorithm that
 computed them: below the package, the cache adds no version of it), in one
 folder (:func:`cache_folder`). :func:`open_cache` is the cache a conversion
@@ -74,7 +74,7 @@ __all__ = ["ArrayCache", "cache_folder", "open_cache", "key_text", "CACHE_VARIAB
 #: The environment variable that moves the cache: a folder, or ``off``.
 CACHE_VARIABLE = "USDLIGHTCUT_CACHE"
 
-#: The folder's bound: a few domes' energy tables at 8K (a 16K table alone is 1 GiB in float64).
+#: The folder's bound, for the truths and rigs of many domes.
 DEFAULT_MAX_BYTES = 2 * 2**30
 
 #: The layout of an entry and of its key; a new layout misses every old entry.

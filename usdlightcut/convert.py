@@ -22,6 +22,7 @@ from threadpoolctl import threadpool_limits
 from usdlightcut.budget import Plan, choose_n, plan_effects
 from usdlightcut.core.animation import emission_animation
 from usdlightcut.cache import ArrayCache, open_cache
+from usdlightcut.cut_cache import DeferredTable, cached_cuts
 from usdlightcut.core.cut import CutResult, checked_map, cut_environment, energy_table
 from usdlightcut.core.geometry import world_up
 from usdlightcut.core.methods import method_named
@@ -94,11 +95,6 @@ def _read_scene(stage_path: str, options: ConvertOptions, progress: Progress) ->
     return _Scene(stage, dome, scene, plan, warnings)
 
 
-#: The largest energy table kept in the dome cache (a 4096×2048 map's is
-#: 64 MiB; a 16K map's, 1 GiB, is computed again rather than read back).
-CACHED_TABLE_BYTES = 1 << 27
-
-
 def _cache_key(dome: DomeSource, environment: Environment, options: ConvertOptions) -> dict:
     """
     What a dome cache entry of this conversion is keyed by: the texture's
@@ -111,30 +107,45 @@ def _cache_key(dome: DomeSource, environment: Environment, options: ConvertOptio
 
 
 def _environment(dome: DomeSource, options: ConvertOptions, warnings: list[str], timings: dict,
-                 progress: Progress, cache: ArrayCache) -> tuple[Environment, SummedAreaTable]:
-    """The dome's texture as latlong and its energy table (from ``cache`` if it holds it); a dark dome refused."""
+                 progress: Progress) -> tuple[Environment, SummedAreaTable]:
+    """
+    The dome's texture as latlong and its energy table, made when first read
+    (a dark dome refused then): a run whose cuts all come from the dome cache
+    (:mod:`usdlightcut.cut_cache`) reads the texture and no more.
+    """
     environment = load_environment(dome, bad_texels=options.bad_texels, colorspace=options.colorspace,
                                    layer=options.layer, progress=progress)
     timings.update(environment.timings)
     warnings.extend(_bad_texel_warning(environment.texture.bad_texels, options.bad_texels))
-    start = perf_counter()
     rgb = environment.texture.rgb
-    key = {**_cache_key(dome, environment, options), "size": list(rgb.shape)}
-    found = cache.get("energy-table", key) if cache.enabled else None
-    if found is not None and found["table"].shape == (rgb.shape[0] + 1, rgb.shape[1] + 1):
-        checked_map(rgb)
-        table = SummedAreaTable(found["table"])
-    else:
+    checked_map(rgb)
+
+    def made() -> SummedAreaTable:
+        start = perf_counter()
         table = energy_table(rgb, dome.radiance_scale, environment.color_space[1])
-        if cache.enabled and table.table.nbytes <= CACHED_TABLE_BYTES:
-            cache.put("energy-table", key, {"table": table.table})
-    timings["energy table"] = perf_counter() - start
-    if not table.total > 0:
-        raise BadInputError(
-            f"{dome.path} emits no light: its texture is black (or all bad texels) "
-            "or its intensity·2^exposure·color is 0"
-        )
-    return environment, table
+        timings["energy table"] = timings.get("energy table", 0.0) + perf_counter() - start
+        return table
+
+    def emits(table: SummedAreaTable) -> None:
+        if not table.total > 0:
+            raise BadInputError(
+                f"{dome.path} emits no light: its texture is black (or all bad texels) "
+                "or its intensity·2^exposure·color is 0"
+            )
+
+    # Made when a cut (or a preview) first needs it: not at all when every cut comes from the dome cache.
+    return environment, DeferredTable(made, emits)
+
+
+def _cut_maker(dome: DomeSource, environment: Environment, options: ConvertOptions, table: SummedAreaTable,
+               cache: ArrayCache):
+    """The one cut of this dome at any N (the budget's, the fixed N's, the LOD variants'), kept in the dome cache."""
+    rgb, weights = environment.texture.rgb, environment.color_space[1]
+    return cached_cuts(
+        partial(cut_environment, rgb, scale=dome.radiance_scale, rotation=dome.rotation, method=options.method,
+                angle=options.angle, table=table, luminance_weights=weights),
+        cache, _cache_key(dome, environment, options), scale=dome.radiance_scale, rotation=dome.rotation,
+        luminance_weights=weights, size=rgb.shape)
 
 
 def _bad_texel_warning(counts: dict, policy: str) -> list[str]:
@@ -269,11 +280,9 @@ def convert(stage_path: str, options: ConvertOptions | None = None, *, progress:
     timings["stage"] = perf_counter() - start
 
     cache = open_cache(options.cache)
-    environment, table = _environment(dome, options, warnings, timings, progress, cache)
+    environment, table = _environment(dome, options, warnings, timings, progress)
     rgb, weights = environment.texture.rgb, environment.color_space[1]
-    # The one cut of this dome, at any N: the budget's, the fixed N's and the LOD variants'.
-    cut_at = partial(cut_environment, rgb, scale=dome.radiance_scale, rotation=dome.rotation,
-                     method=options.method, angle=options.angle, table=table, luminance_weights=weights)
+    cut_at = _cut_maker(dome, environment, options, table, cache)
     result, budget, residual, plan, options = _rig(stage_path, options, read, environment, table, cut_at,
                                                    dome_mode_rule, outputs, timings, progress, cache)
     if budget is not None and not budget["met"]:

@@ -180,7 +180,7 @@ def consider_residual(environment: Environment, dome: DomeSource, plan: Plan, *,
     return rig, {"tolerance": tolerance, "maxN": int(max_n), "met": bool(measured["bound"] <= tolerance),
                  "n": len(keys), "errors": measured["errors"], "bound": measured["bound"], "steps": [],
                  "evaluatorError": measured["margins"], "domeModeChoice": choice, "replaceRig": replaced,
-                 "cache": "none"}
+                 "cache": "none", **{name: measured[name] for name in ("samplingErrors",) if name in measured}}
 
 
 def _measured(rig: ResidualRig, environment: Environment, dome: DomeSource, plan: Plan, *, weights, table, up,
@@ -198,5 +198,6 @@ def _measured(rig: ResidualRig, environment: Environment, dome: DomeSource, plan
     margins = {} if reference is None else {effect: truth_error(value) for effect, value in reference.aggregation.items()}
     excess = excess_lights(rgb, rig.residual, len(rig.result.lights), scale=dome.radiance_scale,
                            rotation=dome.rotation, luminance_weights=weights)
-    errors = residual_errors(reference, rig.result.lights, excess, plan, dome_shadows=dome_shadows)
-    return {"errors": errors, "bound": error_bound(errors, margins), "margins": margins}
+    errors, sampling = residual_errors(reference, rig.result.lights, excess, plan, dome_shadows=dome_shadows)
+    return {"errors": errors, "bound": error_bound(errors, margins, sampling), "margins": margins,
+            **({"samplingErrors": sampling} if sampling else {})}

@@ -8,8 +8,8 @@ can ship them (they are pickled to processes and to Dask workers):
 -   :func:`survey_stage`: ``check_rig`` (is the rig up to date?), and for a
     stage to convert its *group*: the texture's file and the dome's inputs
     hash, which key the dome cache. A batch converts one stage of a group
-    before the others, which then read its energy table, truths and choice
-    of N from the cache instead of computing them again.
+    before the others, which then read its truths, choice of N and rigs
+    from the cache instead of computing them again.
 -   :func:`convert_stage`: :func:`usdlightcut.publish` with the batch's
     options (it checks again, converts only a stale or missing rig and keeps
     the parameters of an existing rig that were not asked for), or with

@@ -22,7 +22,7 @@ from time import perf_counter
 from typing import Callable
 
 __all__ = ["AUTO_LADDER", "FIRST_N", "SLOPE_RANGE", "LONGEST_JUMP", "Step", "error_bound", "smallest_n",
-           "bracketed_n"]
+           "first_rung", "bracketed_n"]
 
 #: The N tried by ``-n auto``, in order: powers of two and the halves between.
 AUTO_LADDER = (1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512, 768, 1024,
@@ -34,7 +34,8 @@ class Step:
     """
     One N tried: its errors per effect, the largest error plus the
     evaluator's own (``bound``, what the tolerance is compared with), and
-    the seconds it took (cut, fit, evaluation).
+    the seconds it took (cut, fit, evaluation); ``sampling``: the errors'
+    own sampling errors, where the measurement states one (glossy).
     """
 
     n: int
@@ -42,26 +43,36 @@ class Step:
     bound: float
     seconds: float
     result: object = field(default=None, repr=False)
+    sampling: dict[str, float] = field(default_factory=dict)
 
 
-def error_bound(errors: dict[str, float], margins: dict[str, float]) -> float:
+def error_bound(errors: dict[str, float], margins: dict[str, float], sampling: dict[str, float] | None = None) -> float:
     """
     The largest error plus what the truth may be off by (``margins``, by the
     effect's first word), since a truth off by β (relative) moves a relRMS r
-    by at most β·(1 + r).
+    by at most β·(1 + r); plus, where the error is an estimate from a sample
+    of configurations (glossy: normals × views), its own sampling error
+    (``sampling``, by effect), so that no N is taken inside the noise.
 
     >>> error_bound({"diffuse": 0.01, "glossy r=0.5": 0.02}, {"glossy": 0.001})
     0.02102
+    >>> round(error_bound({"diffuse": 0.01, "glossy r=0.5": 0.02}, {"glossy": 0.001}, {"glossy r=0.5": 0.003}), 6)
+    0.02402
     """
-    return max((error + margins.get(effect.split(" ")[0], 0.0) * (1.0 + error) for effect, error in errors.items()),
-               default=0.0)
+    sampling = sampling or {}
+    return max((error + margins.get(effect.split(" ")[0], 0.0) * (1.0 + error) + sampling.get(effect, 0.0)
+                for effect, error in errors.items()), default=0.0)
 
 
 def _measured_step(measure: Callable, n: int, margins: dict[str, float]) -> Step:
-    """The :class:`Step` of ``measure(n)``, bounded by :func:`error_bound`."""
+    """
+    The :class:`Step` of ``measure(n)`` (``(errors, result)``, or ``(errors,
+    result, sampling errors)``), bounded by :func:`error_bound`.
+    """
     start = perf_counter()
-    errors, result = measure(n)
-    return Step(n, errors, error_bound(errors, margins), perf_counter() - start, result)
+    errors, result, *rest = measure(n)
+    sampling = rest[0] if rest else {}
+    return Step(n, errors, error_bound(errors, margins, sampling), perf_counter() - start, result, sampling)
 
 
 def smallest_n(
@@ -157,6 +168,17 @@ def _jump(steps: list[Step], ladder: tuple[int, ...], top: int, tolerance: float
     return max((index for index in range(top + 1, len(ladder)) if ladder[index] <= target), default=top + 1)
 
 
+def first_rung(ladder: tuple[int, ...], first: int = FIRST_N) -> int:
+    """
+    The index of the rung :func:`bracketed_n` tries first: ``first``, or the
+    next above it, or the top one.
+
+    >>> first_rung((1, 2, 3, 4, 6)), first_rung((1, 2, 3))
+    (3, 2)
+    """
+    return next((i for i, n in enumerate(ladder) if n >= first), len(ladder) - 1)
+
+
 def bracketed_n(
     measure: Callable[[int], tuple[dict[str, float], object]],
     tolerance: float,
@@ -211,7 +233,7 @@ def bracketed_n(
         steps.append(_measured_step(measure, ladder[index], margins))
         return steps[-1]
 
-    index = next((i for i, n in enumerate(ladder) if n >= first), len(ladder) - 1)
+    index = first_rung(ladder, first)
     if at(index).bound <= tolerance:
         while index > 0 and at(index - 1).bound <= tolerance:  # down while the rung below meets it too
             index -= 1

@@ -53,7 +53,7 @@ from dataclasses import replace
 import numpy as np
 
 from usdlightcut.budget.plan import Plan
-from usdlightcut.budget.search import effect_errors
+from usdlightcut.budget.search import effect_errors, effect_sampling_errors
 from usdlightcut.core.cut import cut_environment
 from usdlightcut.core.profiles import Profile
 
@@ -94,20 +94,23 @@ def excess_lights(rgb: np.ndarray, residual: np.ndarray, keys: int, *, scale, ro
                              luminance_weights=luminance_weights)
 
 
-def residual_errors(reference, keys: list, excess: list, plan: Plan, *, dome_shadows: bool = True) -> dict[str, float]:
+def residual_errors(reference, keys: list, excess: list, plan: Plan, *,
+                    dome_shadows: bool = True) -> tuple[dict[str, float], dict[str, float]]:
     """
     relRMS per simulated effect of keys + residual dome, against ``reference``
-    (:class:`usdlightcut.evaluation.DomeReference` of the whole dome);
+    (:class:`usdlightcut.evaluation.DomeReference` of the whole dome), and
+    the sampling errors of those the evaluator estimates
+    (:func:`usdlightcut.budget.search.effect_sampling_errors`);
     ``excess``: :func:`excess_lights`; ``dome_shadows``: whether the
     renderer occludes the dome's light (a prefiltered dome does not: then
     the residual lights the shadow case unoccluded). No truth (nothing the
     lights carry is seen): no error.
     """
     if reference is None:
-        return {}
+        return {}, {}
     report = reference.evaluate(list(keys) + list(excess), dome_diffuse=1.0, dome_specular=1.0,
                                 dome_shadows=dome_shadows, dome_lights=len(excess))
-    return effect_errors(report, plan)
+    return effect_errors(report, plan), effect_sampling_errors(report, plan)
 
 
 def residual_wanted(profile: Profile, keys: int, replace_budget: dict | None, share: float = 1.0) -> bool:

@@ -21,14 +21,15 @@ from typing import Callable
 
 import numpy as np
 
-from usdlightcut.budget.ladder import AUTO_LADDER, Step, bracketed_n, error_bound, smallest_n
+from usdlightcut.budget.ladder import AUTO_LADDER, Step, bracketed_n, error_bound, first_rung, smallest_n
 from usdlightcut.budget.plan import Plan
+from usdlightcut.core.background import Background
 from usdlightcut.core.sampling import SummedAreaTable, refinable_sampler
 from usdlightcut.evaluation import GLOSSY_ROUGHNESS, DomeReference
 from usdlightcut.progress import Progress
 
 __all__ = ["AUTO_LADDER", "DEFAULT_MAX_N", "MAX_AUTO_N", "Step", "effect_errors", "smallest_n", "choose_n",
-           "budget_truth", "truth_error", "error_bound"]
+           "budget_truth", "truth_error", "error_bound", "effect_sampling_errors"]
 
 #: ``--max-n``: the default, and the most it may be (each N tried is fitted).
 DEFAULT_MAX_N = 1024
@@ -69,6 +70,18 @@ def effect_errors(report: dict, plan: Plan) -> dict[str, float]:
     if "shadow" in plan.effects:
         errors["shadow"] = report["shadow"]["relRMS"]
     return errors
+
+
+def effect_sampling_errors(report: dict, plan: Plan) -> dict[str, float]:
+    """
+    The sampling error of each relRMS of :func:`effect_errors` that the
+    evaluator estimates from a sample of configurations (``glossy r=…``:
+    normals × views, its ``samplingError``); none for the others.
+    """
+    if "glossy" not in plan.effects:
+        return {}
+    return {f"glossy r={roughness:g}": report["glossy"][f"{alpha:g}"].get("samplingError", 0.0)
+            for roughness, alpha in zip(plan.glossy_roughness, plan.glossy_alpha)}
 
 
 def _rounded(values) -> list[float]:
@@ -135,6 +148,8 @@ def choose_n(
     the choice cuts only the chosen N; one that finds the truth only
     searches. ``keep``: a dict that gets the truth the search used
     (``"reference"``), for another rig measured against the same.
+    The truth is computed beside the first rig (:func:`_truth_beside_first_rig`):
+    ``timings["dome truth"]`` is what the conversion waited, ``truthSeconds`` what it took.
 
     Returns
     -------
@@ -159,45 +174,90 @@ def choose_n(
         result = cut_at(budget["n"])
         timings["cut and fit (the cached choice)"] = perf_counter() - start
         return result, {**budget, "cache": "choice"}, timings
-    start = perf_counter()
-    reference, truth_cache = budget_truth(rgb, plan, tolerance, cache, key, progress, energy=table.total, **dome)
+    ladder = tuple(count for count in AUTO_LADDER if count < max_n) + (int(max_n),)
+    search = _Search(cut_at, table, sampler)
+    (reference, truth_cache), truth_seconds, waited = _truth_beside_first_rig(
+        search, ladder[first_rung(ladder)], rgb, plan, tolerance, cache, key, progress, dome)
     if reference is not None:
-        timings["dome truth"] = perf_counter() - start
+        # The time the conversion waited for it (steps add up to the wall time); its own, in the report.
+        timings["dome truth"] = waited
     if keep is not None:
         keep["reference"] = reference
     margins = {} if reference is None else {effect: truth_error(value) for effect, value in reference.aggregation.items()}
-    result, budget = _searched(rgb, cut_at, plan, reference, margins, table=table, sampler=sampler,
-                               tolerance=tolerance, max_n=max_n, progress=progress, timings=timings)
+    result, budget = _searched(search, plan, reference, margins, ladder=ladder, tolerance=tolerance, max_n=max_n,
+                               progress=progress, timings=timings)
+    if reference is not None:
+        budget["truthSeconds"] = round(truth_seconds, 6)
     if choice_key is not None:
         cache.put("choice", choice_key, {"budget": np.frombuffer(json.dumps(budget, sort_keys=True).encode(), np.uint8)})
     return result, {**budget, "cache": {"hit": "truth", "miss": "none", "off": "none"}[truth_cache]}, timings
 
 
-def _searched(rgb, cut_at, plan: Plan, reference, margins: dict, *, table, sampler: str, tolerance: float,
+def _truth_beside_first_rig(search, first: int, rgb, plan: Plan, tolerance: float, cache, key, progress: Progress,
+                            dome: dict) -> tuple[tuple, float, float]:
+    """
+    :func:`budget_truth` and the rig of the first N tried (which needs no
+    truth) at once: on a second core the rig costs no time. Both are what
+    they are alone (each its own sums, in its own order). Returns the truth
+    and its cache state, the seconds it took and those the rig waited for it.
+    """
+    energy = search.table.total
+    with progress.step(f"the dome's truth for {', '.join(plan.effects) or 'nothing seen'}, and {first} lights"):
+        pending = Background(budget_truth, rgb, plan, tolerance, cache, key, Progress(enabled=False),
+                              energy=energy, **dome)
+        search.cut(first, ahead=True)
+        start = perf_counter()
+        truth, seconds = pending.result()
+    return truth, seconds, perf_counter() - start
+
+
+
+class _Search:
+    """
+    The rigs of the N a search tries: one cut refined upwards (a new one when
+    the bracket closes from above: a cut refines only upwards, and a new one
+    is cheap), the fit's targets shared, each rig made once.
+    """
+
+    def __init__(self, cut_at: Callable, table: SummedAreaTable, sampler: str):
+        self.cut_at, self.table, self.sampler = cut_at, table, sampler
+        self.refined, self.most = refinable_sampler(table, sampler), 0
+        self.targets: dict = {}
+        self.made: dict[int, object] = {}
+        self.seconds = 0.0  # making the rigs
+        self.ahead: dict[int, float] = {}  # the seconds of rigs made before the search asked for them
+
+    def cut(self, count: int, *, ahead: bool = False):
+        if count not in self.made:
+            start = perf_counter()
+            if count < self.most:
+                self.refined = refinable_sampler(self.table, self.sampler)
+            self.most = count
+            self.made[count] = self.cut_at(count, regions=self.refined.regions(count), fit_targets=self.targets)
+            self.seconds += perf_counter() - start
+            if ahead:
+                self.ahead[count] = perf_counter() - start
+        return self.made[count]
+
+
+def _searched(search: _Search, plan: Plan, reference, margins: dict, *, ladder: tuple[int, ...], tolerance: float,
               max_n: int, progress: Progress, timings: dict) -> tuple[object, dict]:
     """The bracketed search of :func:`choose_n` against ``reference``, and the budget's report."""
-    ladder = tuple(count for count in AUTO_LADDER if count < max_n) + (int(max_n),)
-    refined = [refinable_sampler(table, sampler), 0]  # the cut and the most regions it was asked for
     evaluation = [0.0]
-    targets: dict = {}
 
     def measure(count: int):
-        if count < refined[1]:  # the bracket closes from above: a cut refines only upwards, and a new one is cheap
-            refined[0] = refinable_sampler(table, sampler)
-        refined[1] = count
-        cut = cut_at(count, regions=refined[0].regions(count), fit_targets=targets)
+        cut = search.cut(count)
         if reference is None:  # nothing the lights carry is seen: any N is exact
             return {}, cut
         start = perf_counter()
-        errors = effect_errors(reference.evaluate(cut.lights), plan)
+        report = reference.evaluate(cut.lights)
         evaluation[0] += perf_counter() - start
-        return errors, cut
+        return effect_errors(report, plan), cut, effect_sampling_errors(report, plan)
 
     with progress.step(f"choosing N for {100 * tolerance:g}%"):
         # Conservative: what the truth itself may be off by counts against the rig.
         chosen, steps, met = bracketed_n(measure, tolerance, ladder, margins=margins)
-    searched = sum(step.seconds for step in steps)
-    timings["cut and fit (every N tried)"] = searched - evaluation[0]
+    timings["cut and fit (every N tried)"] = search.seconds
     timings["evaluation (every N tried)"] = evaluation[0]
     budget = {
         "tolerance": tolerance,
@@ -206,7 +266,10 @@ def _searched(rgb, cut_at, plan: Plan, reference, margins: dict, *, table, sampl
         "n": chosen.n,
         "errors": dict(chosen.errors),
         "bound": chosen.bound,
-        "steps": [{"n": step.n, "errors": dict(step.errors), "seconds": round(step.seconds, 6)} for step in steps],
+        "steps": [{"n": step.n, "errors": dict(step.errors),
+                   "seconds": round(step.seconds + search.ahead.get(step.n, 0.0), 6)} for step in steps],
         "evaluatorError": margins,
     }
+    if chosen.sampling:
+        budget["samplingErrors"] = dict(chosen.sampling)
     return chosen.result, budget

@@ -141,8 +141,8 @@ def add_json_flag(parser: argparse.ArgumentParser) -> None:
 
 
 def add_cache_flag(parser) -> None:
-    """``--no-cache``: the dome's energy table and truths computed anew, the cache neither read nor written."""
+    """``--no-cache``: the dome's truths, choice of N and rigs computed anew, the cache neither read nor written."""
     parser.add_argument("--no-cache", dest="cache", action="store_false",
-                        help="compute the dome's energy table and truths anew instead of reusing them from the "
+                        help="compute the dome's truths, the choice of N and the rigs anew instead of reusing them from the "
                         f"cache (the user's cache folder, e.g. ~/.cache/usdlightcut; {CACHE_VARIABLE}=DIR moves "
                         f"it, {CACHE_VARIABLE}=off turns it off)")

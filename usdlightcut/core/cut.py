@@ -19,7 +19,9 @@ from time import perf_counter
 import numpy as np
 
 from usdlightcut.core.colour import BT709_LUMINANCE
-from usdlightcut.core.fit import refit_environment
+from usdlightcut.core.background import Background
+from usdlightcut.core.fit import MIN_TEXELS_PER_LIGHT, refit_environment
+from usdlightcut.core.fit_targets import prepare_fit_targets
 from usdlightcut.core.lights import SOFT_SHADOW_MAX_N, emitted_energy, lights_from_regions
 from usdlightcut.core.methods import DEFAULT_METHOD, method_named
 from usdlightcut.core.projection.latlong import row_solid_angles
@@ -119,6 +121,20 @@ def checked_map(rgb: np.ndarray) -> None:
                             "(radiance is finite and >= 0)")
 
 
+def _targets_beside(rgb: np.ndarray, n: int, refit: bool, fit_targets: dict | None, scale, luminance_weights):
+    """
+    The fit's targets depend on the map alone: for a map the fit will fit,
+    made in a :class:`~usdlightcut.core.background.Background` beside the
+    table, the cut and the statistics, into ``fit_targets`` (a new dict if
+    None). Returns that dict and the work to wait for (None: nothing made).
+    """
+    if not refit or rgb.shape[0] * rgb.shape[1] < MIN_TEXELS_PER_LIGHT * n:
+        return fit_targets, None
+    fit_targets = {} if fit_targets is None else fit_targets
+    return fit_targets, Background(prepare_fit_targets, rgb, n, fit_targets, scale=scale,
+                                   luminance_weights=luminance_weights)
+
+
 def cut_environment(
     rgb: np.ndarray,
     n: int,
@@ -138,14 +154,10 @@ def cut_environment(
 
     Parameters
     ----------
-    rgb
-        ``(H, W, 3)`` linear texture (Rec.709 primaries).
-    n
-        Number of regions.
-    scale
-        RGB factor from texture values to radiance.
-    rotation
-        Dome-to-world rotation of the lights' directions.
+    rgb, n
+        ``(H, W, 3)`` linear texture (Rec.709 primaries); the number of regions.
+    scale, rotation
+        RGB factor from texture values to radiance; dome-to-world rotation of the lights' directions.
     method
         A name of :data:`usdlightcut.core.methods.METHODS`.
     angle
@@ -174,10 +186,12 @@ def cut_environment(
     scale, timings = _checked_scale(scale), {}
     soft = n <= SOFT_SHADOW_MAX_N if soft is None else bool(soft)
 
+    spec = method_named(method)
+    fit_targets, prepared = _targets_beside(rgb, n, spec.refit, fit_targets, scale, luminance_weights)
     start = perf_counter()
     sat = energy_table(rgb, scale, luminance_weights) if table is None else table
+    total_energy = sat.total  # a table made when first read is made here, in its own step's time
     timings["energy table"] = perf_counter() - start
-    spec = method_named(method)
     start = perf_counter()
     if regions is None:
         regions = sample_regions(sat, n, spec.sampler)
@@ -189,6 +203,8 @@ def cut_environment(
     timings["region statistics"] = perf_counter() - start
     if spec.refit:
         start = perf_counter()
+        if prepared is not None:
+            prepared.result()
         lights = refit_environment(rgb, lights, scale=scale, luminance_weights=luminance_weights, targets=fit_targets,
                                    soft=soft)
         # A light the fit gave no energy would cost render time and add nothing.
@@ -196,5 +212,5 @@ def cut_environment(
         timings["irradiance fit"] = perf_counter() - start
     if rotation is not None:
         lights = [rotated(light, rotation) for light in lights]
-    return CutResult(lights=lights, regions=regions, total_energy=sat.total, timings=timings,
+    return CutResult(lights=lights, regions=regions, total_energy=total_energy, timings=timings,
                      luminance_weights=np.asarray(luminance_weights, np.float64))

@@ -68,6 +68,7 @@ from usdlightcut.core.irradiance import (
     FIT_NORMALS, TARGET_CELLS, DomeTargets, IrradianceTarget, cap_fraction_above, cap_irradiance, fit_normals,
     irradiance_target,
 )
+from usdlightcut.core.fit_targets import fit_target_size
 from usdlightcut.core.lights import facing_fraction
 from usdlightcut.core.rig import DistantLight
 
@@ -383,13 +384,6 @@ def refit_environment(rgb: np.ndarray, lights: list[DistantLight], *, scale: np.
     height, width = rgb.shape[:2]
     if height * width < MIN_TEXELS_PER_LIGHT * count:
         return list(lights)
-    # Measured on the samples: beyond 64 lights the fit needs more normals
-    # than unknowns by a wider margin (2048 for up to 256 lights, else it
-    # fits the normals rather than the sphere) and a finer target (its own
-    # error must stay below the rig's: 256 blocks per light).
-    if count <= 64:
-        normals, cells = FIT_NORMALS, TARGET_CELLS
-    else:
-        normals, cells = max(2 * FIT_NORMALS, 4 * count), 256 * count
     dome = DomeTargets.shared(targets, rgb, scale, luminance_weights)
-    return refit_lights(lights, dome.target(normals, cells), move=count <= MOVE_LIMIT, soft=soft)
+    return refit_lights(lights, dome.target(*fit_target_size(count)), move=count <= MOVE_LIMIT, soft=soft)
+

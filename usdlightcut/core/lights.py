@@ -41,26 +41,18 @@ and texel solid angle Δω(p), energy ``W = Σ_{p∈R} L(p)·Δω(p)`` (RGB):
 -   **Colour / intensity**: colour = E⊥ / max(E⊥), intensity = max(E⊥),
     exposure 0; every channel the luminance's θ. Empty regions make no light.
 
-Cost. Every statistic is a sum over the region's rows of a row factor
-(Δω, sin θ, cos θ) times the row's ``Σ T·[1, sin φ, cos φ]`` (T the texels'
-RGB), in float64, each rectangle summed once (:class:`RegionStatistics`: a
-refined cut asks for the same ones at every N). A region a quarter of the
-map wide or more reads whole blocks of columns from a table made once
-(:data:`TABLE_BLOCKS` per row) and its two edge strips from the texels. The
-same numbers as a per-texel sum, to rounding (1e-16 relative; 1e-10 for the
-angle of a sun, whose ``1 − |m|`` cancels).
+Cost: the regions' sums are :class:`~usdlightcut.core.region_statistics.RegionStatistics`'
+(each rectangle summed once, across every N of a refined cut).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-
 import numpy as np
 from threadpoolctl import threadpool_limits
 
-from usdlightcut.core.concentration import cap_half_angle, filled_solid_angle
-from usdlightcut.core.projection.latlong import column_azimuths, row_polar_centres, row_solid_angles
+from usdlightcut.core.concentration import cap_half_angle
+from usdlightcut.core.region_statistics import TABLE_BLOCKS, RegionStatistics
 from usdlightcut.core.rig import DistantLight, Region
 
 __all__ = ["DistantLight", "lights_from_regions", "RegionStatistics", "TABLE_BLOCKS", "cone_half_angle",
@@ -74,19 +66,6 @@ SOFT_SHADOW_MAX_N = 16
 
 #: How much more than its E⊥ a normalised cone light may emit.
 EMISSION_TOLERANCE = 1e-3
-
-#: Blocks per row of :class:`RegionStatistics`' table (of at least
-#: :data:`MIN_BLOCK_COLUMNS` columns each): its float64 row sums take 18 KB
-#: per row, 150 MB (9 % of the float32 map) at 16384×8192, and a region
-#: reads only its edge columns, less than two blocks per row, from the texels.
-TABLE_BLOCKS = 256
-MIN_BLOCK_COLUMNS = 16
-
-#: Regions narrower than this many whole blocks (a quarter of the map) are
-#: summed from their texels (the table saves them little). Measured at
-#: 4096×2048: N = 16 0.12 s (a per-region pass 0.13), N = 256 0.13 (0.15),
-#: the ladder 1…48 with a memo 0.24 s (1.4).
-MIN_TABLE_BLOCKS = 64
 
 #: Below this resultant length the centroid has no direction (e.g. a uniform
 #: sphere as one region); +Y of the dome is used instead.
@@ -218,8 +197,7 @@ def lights_from_regions(
         direction /= np.linalg.norm(direction)
         half = cone_half_angle((1.0 - min(length, 1.0)) + within_texel)
         if soft:  # no wider than the sky its light fills: a softbox amid dim walls stays sharp
-            filled = filled_solid_angle(rgb, region, statistics.rows.weights, statistics.rows.solid_angle)
-            half = min(half, cap_half_angle(filled))
+            half = min(half, cap_half_angle(statistics.filled_solid_angle(region)))
         light_angle = float(angle) if angle is not None else \
             min(SOFT_MAX_ANGLE if soft else MAX_SPREAD_ANGLE, 2.0 * math.degrees(half))
         # A new array: the statistics kept for the next N stay as they were.
@@ -227,171 +205,3 @@ def lights_from_regions(
         lights.append(DistantLight(direction=direction, illuminance=carried, angle=light_angle,
                                    region=region, energy_fraction=energy / total))
     return lights
-
-
-@dataclass(frozen=True)
-class _RowFactors:
-    """What every region's pass needs of the map's rows and columns."""
-
-    scale: np.ndarray  # RGB factor to radiance
-    weights: np.ndarray  # luminance weights × scale
-    solid_angle: np.ndarray  # per row
-    sin_theta: np.ndarray  # per row
-    cos_theta: np.ndarray  # per row
-    # Per column [1, sin φ, cos φ]: one product per row and channel gives
-    # Σ_i T, Σ_i T·sin φ_i, Σ_i T·cos φ_i — the RGB sums and, through the
-    # luminance weights, the centroid's x and z.
-    azimuth_basis: np.ndarray
-
-    @classmethod
-    def of(cls, height: int, width: int, scale: np.ndarray, luminance_weights: np.ndarray) -> "_RowFactors":
-        theta = row_polar_centres(height)
-        phi = column_azimuths(width)
-        return cls(scale, np.asarray(luminance_weights, dtype=np.float64) * scale, row_solid_angles(height, width),
-                   np.sin(theta), np.cos(theta), np.stack([np.ones(width), np.sin(phi), np.cos(phi)], axis=1))
-
-
-class RegionStatistics:
-    """
-    ``statistics(region)``: ``(energy W RGB, luminance energy, energy-weighted
-    mean direction, spread within the texels)`` of a region of one map at
-    one scale, or None if it holds no energy; each rectangle is summed once.
-    Each row is summed once over :data:`TABLE_BLOCKS` blocks of columns (the
-    first time a wide region covers it); a wide region reads its whole blocks
-    from that table and its edge columns from the texels, a narrow one its texels.
-
-    Examples
-    --------
-    Two halves carry what the whole does:
-
-    >>> rgb = np.random.default_rng(0).random((8, 200, 3)).astype(np.float32)
-    >>> statistics = RegionStatistics(rgb, scale=np.ones(3), luminance_weights=np.full(3, 1 / 3))
-    >>> whole, left, right = (statistics(r) for r in (Region(0, 8, 0, 200), Region(0, 8, 0, 77), Region(0, 8, 77, 200)))
-    >>> bool(np.allclose(whole[0], left[0] + right[0], rtol=1e-14, atol=0))
-    True
-    """
-
-    def __init__(self, rgb: np.ndarray, *, scale: np.ndarray, luminance_weights: np.ndarray):
-        height, width = rgb.shape[:2]
-        self.rgb = rgb
-        self.rows = _RowFactors.of(height, width, np.asarray(scale, np.float64), luminance_weights)
-        self.block = max(MIN_BLOCK_COLUMNS, width // TABLE_BLOCKS)
-        start = column_azimuths(width)[:: self.block][: width // self.block]  # each block's first φ
-        self._block_sin, self._block_cos = np.sin(start), np.cos(start)
-        self._table: np.ndarray | None = None
-        self._band = max(1, (1 << 17) // width)  # rows of the table made at a time, as they are first needed
-        self._made = np.zeros(-(-height // self._band), bool)
-        self._known: dict[Region, tuple | None] = {}
-
-    @classmethod
-    def shared(cls, memo: dict | None, rgb: np.ndarray, *, scale: np.ndarray,
-               luminance_weights: np.ndarray) -> "RegionStatistics":
-        """
-        The statistics of ``rgb`` at ``scale`` kept in ``memo`` (made and
-        kept there the first time), or new ones if ``memo`` is None.
-        """
-        scale = np.asarray(scale, np.float64)
-        weights = np.asarray(luminance_weights, np.float64)
-        if memo is None:
-            return cls(rgb, scale=scale, luminance_weights=weights)
-        # The entry holds the map, so its id cannot be another map's while the entry lives.
-        key = ("region statistics", id(rgb), rgb.shape, rgb.dtype.str, scale.tobytes(), weights.tobytes())
-        if key not in memo:
-            memo[key] = cls(rgb, scale=scale, luminance_weights=weights)
-        return memo[key]
-
-    def __call__(self, region: Region) -> tuple | None:
-        region = Region(*region)
-        if region not in self._known:
-            self._known[region] = _statistics(self.row_sums(region), region.row0, region.row1, self.rows)
-        return self._known[region]
-
-    def _table_rows(self, r0: int, r1: int) -> np.ndarray:
-        """The table's rows ``r0:r1``, its bands made once each, always the same way."""
-        height, width = self.rgb.shape[:2]
-        if self._table is None:
-            self._table = np.empty((height, 9, width // self.block))
-        band = self._band
-        missing = np.flatnonzero(~self._made[r0 // band : -(-r1 // band)]) + r0 // band
-        if missing.size:
-            with threadpool_limits(limits=1, user_api="blas"):  # threads only slow these thin products down
-                for index in missing:
-                    rows = slice(index * band, min(height, (index + 1) * band))
-                    self._table[rows] = _block_rows(self.rgb[rows], self.block)
-            self._made[missing] = True
-        return self._table[r0:r1]
-
-    def row_sums(self, region: Region) -> np.ndarray:
-        """``Σ_columns T·[1, sin φ, cos φ]`` of each row of ``region``: ``(rows, 3 channels, 3)``."""
-        r0, r1, c0, c1 = region
-        block, width = self.block, self.rgb.shape[1]
-        first, last = -(-c0 // block), min(c1, width - width % block) // block
-        if last - first < MIN_TABLE_BLOCKS:  # a narrow region: its texels cost less than the table
-            return _texel_row_sums(self.rgb, region, self.rows.azimuth_basis)
-        part = self._table_rows(r0, r1)[:, :, first:last].reshape(r1 - r0, 3, 3, last - first)
-        sin0, cos0 = self._block_sin[first:last], self._block_cos[first:last]
-        sines = part[:, :, 1] @ sin0 + part[:, :, 2] @ cos0  # Σ T sin(φ₀ + δ)
-        cosines = part[:, :, 1] @ cos0 - part[:, :, 2] @ sin0  # Σ T cos(φ₀ + δ)
-        sums = np.stack([part[:, :, 0].sum(axis=-1), sines, cosines], axis=-1)
-        for edge in (Region(r0, r1, c0, first * block), Region(r0, r1, last * block, c1)):
-            if edge.width > 0:
-                sums += _texel_row_sums(self.rgb, edge, self.rows.azimuth_basis)
-        return sums
-
-
-def _texel_row_sums(rgb: np.ndarray, region: Region, basis: np.ndarray) -> np.ndarray:
-    """:meth:`RegionStatistics.row_sums` from the texels themselves, ``basis`` per column ``[1, sin φ, cos φ]``."""
-    r0, r1, c0, c1 = region
-    return _strip_sums(rgb[r0:r1, c0:c1], basis[c0:c1])[:, 0]
-
-
-def _strip_sums(texels: np.ndarray, basis: np.ndarray) -> np.ndarray:
-    """
-    ``Σ_b T·basis_b`` over consecutive strips of ``len(basis)`` columns of
-    ``texels`` ``(h, strips · len(basis), 3)``: ``(h, strips, 3 channels, 3)``,
-    in float64 (a float32 texel converts exactly).
-    """
-    height, width = texels.shape[:2]
-    columns = len(basis)
-    strips = width // columns
-    sums = np.empty((height, strips, 3, 3))
-    step = max(1, (1 << 15) // width)  # 768 KB of float64 at a time: the product finds it in cache
-    for row in range(0, height, step):
-        part = texels[row : row + step].reshape(-1, strips, columns, 3).transpose(0, 1, 3, 2)
-        chunk = np.ascontiguousarray(part, dtype=np.float64).reshape(-1, columns)
-        sums[row : row + step] = (chunk @ basis).reshape(-1, strips, 3, 3)
-    return sums
-
-
-def _block_rows(rgb: np.ndarray, block: int) -> np.ndarray:
-    """
-    Per row of ``rgb`` (a band of rows), ``Σ T·[1, cos δ, sin δ]`` over each
-    whole block of ``block`` columns, δ the azimuth from the block's first
-    column: ``(rows, 3 channels · 3, W // block)``, float64, blocks last (a
-    region reads them along contiguous memory). The same offsets δ serve
-    every block, so one matrix product makes them all;
-    :meth:`RegionStatistics.row_sums` turns them to ``[1, sin φ, cos φ]``
-    with ``sin(φ₀ + δ) = sin φ₀ cos δ + cos φ₀ sin δ``.
-    """
-    width = rgb.shape[1]
-    blocks = width // block
-    delta = (2.0 * math.pi / width) * np.arange(block)
-    local = np.stack([np.ones(block), np.cos(delta), np.sin(delta)], axis=1)
-    sums = _strip_sums(rgb[:, : blocks * block], local)
-    return sums.reshape(len(sums), blocks, 9).transpose(0, 2, 1)
-
-
-def _statistics(sums: np.ndarray, r0: int, r1: int, rows: _RowFactors) -> tuple | None:
-    """The statistics of a region from its :meth:`RegionStatistics.row_sums` (rows ``r0:r1``)."""
-    dw = rows.solid_angle[r0:r1]
-    illuminance = rows.scale * (dw @ sums[:, :, 0])
-    row_y = sums[:, :, 0] @ rows.weights
-    energy = float(dw @ row_y)
-    if energy <= 0.0:
-        return None
-    x = (sums[:, :, 1] @ rows.weights) * rows.sin_theta[r0:r1]
-    z = -(sums[:, :, 2] @ rows.weights) * rows.sin_theta[r0:r1]
-    y = row_y * rows.cos_theta[r0:r1]
-    mean = np.array([dw @ x, dw @ y, dw @ z]) / energy
-    within_texel = float((dw * row_y) @ dw) / (4.0 * math.pi * energy)
-    return illuminance, energy, mean, within_texel
