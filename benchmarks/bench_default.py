@@ -240,8 +240,10 @@ def budget_note(run: Run) -> str:
     errors = ", ".join(f"{effect} {100 * error:.3g} %" for effect, error in budget["errors"].items())
     cached = {"choice": "; the choice from the dome cache", "truth": "; the truth from the dome cache"}.get(
         budget.get("cache"), "")
+    # "dome truth" is what the conversion waited for it; it is computed beside the first rig.
+    beside = f"; the truth took {budget['truthSeconds']:.2f} s beside the first rig" if "truthSeconds" in budget else ""
     return (f"N = {budget['n']}, {len(budget['steps'])} N tried "
-            f"({' '.join(str(step['n']) for step in budget['steps'])}){cached}; {errors}")
+            f"({' '.join(str(step['n']) for step in budget['steps'])}){cached}; {errors}{beside}")
 
 
 def conversion_case(case: Case, stage: str, arguments: list[str], floor: float, repeat: int, cache) -> Run:

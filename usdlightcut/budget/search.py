@@ -20,6 +20,7 @@ from time import perf_counter
 from typing import Callable
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from usdlightcut.budget.ladder import AUTO_LADDER, Step, bracketed_n, error_bound, first_rung, smallest_n
 from usdlightcut.budget.plan import Plan
@@ -114,6 +115,8 @@ def budget_truth(rgb, plan: Plan, tolerance: float, cache, key: dict | None, pro
     return reference, "off" if entry is None else "miss"
 
 
+# One BLAS thread for the whole search (the truth's thread and the rigs'): see core.cut.cut_environment.
+@threadpool_limits.wrap(limits=1, user_api="blas")
 def choose_n(
     rgb: np.ndarray,
     cut_at: Callable,

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from time import perf_counter
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from usdlightcut.core.colour import BT709_LUMINANCE
 from usdlightcut.core.background import Background
@@ -135,6 +136,10 @@ def _targets_beside(rgb: np.ndarray, n: int, refit: bool, fit_targets: dict | No
                                    luminance_weights=luminance_weights)
 
 
+# One BLAS thread for the whole cut, the fit's targets made beside it included: a
+# thread's own limit, set and restored around its products, would otherwise
+# restore the default under the other thread's (OpenBLAS's count is global).
+@threadpool_limits.wrap(limits=1, user_api="blas")
 def cut_environment(
     rgb: np.ndarray,
     n: int,
