@@ -19,8 +19,16 @@ SAMPLE_NAMES = ["courtyard", "studio", "sunset", "sun_sky", "softbox_studio", "t
 
 @pytest.fixture(autouse=True, scope="session")
 def private_dome_cache(tmp_path_factory):
-    """The suite never reads or writes the user's dome cache; the processes it starts inherit this one."""
-    folder = tmp_path_factory.mktemp("usdlightcut-cache")
+    """
+    The suite never reads or writes the user's dome cache; the processes it starts inherit this one. Under
+    pytest-xdist the workers share it, as the tests of a serial run do (the cache is safe under concurrent
+    processes: tests/test_cache.py), in the run's folder above each worker's own.
+    """
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        folder = tmp_path_factory.getbasetemp().parent / "usdlightcut-cache"
+        folder.mkdir(exist_ok=True)
+    else:
+        folder = tmp_path_factory.mktemp("usdlightcut-cache")
     previous = os.environ.get("USDLIGHTCUT_CACHE")
     os.environ["USDLIGHTCUT_CACHE"] = str(folder)
     yield folder
@@ -217,29 +225,40 @@ def _referee_report(name: str, environment: dict | None = None) -> dict:
     return json.loads(process.stdout.splitlines()[0])
 
 
-#: The referee's reports under way or done, by sample (see pytest_collection_finish).
+#: The referee's reports under way or done, by sample (see pytest_runtest_setup).
 _REFEREE_RUNS: dict = {}
 _REFEREE_POOL = None
+#: The environment the referee runs in: as it is before any test or fixture has changed it.
+_REFEREE_ENVIRONMENT: dict = {}
+#: The test files whose referee reports have been started.
+_REFEREE_FILES: set = set()
 
 
 def pytest_collection_finish(session):
-    # The referee is a process of its own: the reports the selected tests will read are started now, one
-    # process at a time in the order the tests need them, so that they run beside the tests (on another core
-    # where there is one) instead of each test waiting for its own.
+    _REFEREE_ENVIRONMENT.update(os.environ)
+
+
+def pytest_runtest_setup(item):
+    # The referee is a process of its own: when a test file starts, the reports its tests will read are
+    # started, one process at a time in the order the tests need them, so that they run beside the file's
+    # other tests (on another core where there is one) instead of each test waiting for its own. Per file,
+    # not per session: under pytest-xdist each worker collects every test but runs only some files.
     global _REFEREE_POOL
-    if not os.path.exists(REFEREE) or session.config.option.collectonly:
+    if item.path in _REFEREE_FILES or not os.path.exists(REFEREE):
         return
-    names = [item.callspec.params["name"] for item in session.items
-             if "golden_referee" in getattr(item, "fixturenames", ()) and "name" in getattr(
-                 getattr(item, "callspec", None), "params", {})]
+    _REFEREE_FILES.add(item.path)
+    names = [other.callspec.params["name"] for other in item.session.items
+             if other.path == item.path and "golden_referee" in getattr(other, "fixturenames", ())
+             and "name" in getattr(getattr(other, "callspec", None), "params", {})]
+    names = [name for name in dict.fromkeys(names) if name not in _REFEREE_RUNS]
     if not names:
         return
-    from concurrent.futures import ThreadPoolExecutor
+    if _REFEREE_POOL is None:
+        from concurrent.futures import ThreadPoolExecutor
 
-    _REFEREE_POOL = ThreadPoolExecutor(max_workers=1, thread_name_prefix="referee")
-    environment = dict(os.environ)  # as it is before any test or fixture has changed it
-    for name in dict.fromkeys(names):
-        _REFEREE_RUNS[name] = _REFEREE_POOL.submit(_referee_report, name, environment)
+        _REFEREE_POOL = ThreadPoolExecutor(max_workers=1, thread_name_prefix="referee")
+    for name in names:
+        _REFEREE_RUNS[name] = _REFEREE_POOL.submit(_referee_report, name, dict(_REFEREE_ENVIRONMENT))
 
 
 def pytest_sessionfinish(session):
@@ -252,7 +271,7 @@ def golden_referee():
     """
     ``golden_referee(name)``: the outside referee's JSON report on ``samples/NAME``'s
     committed rig, run once per sample for the whole session (in a process of its
-    own, as it is meant to be run, started when the tests are collected),
+    own, as it is meant to be run, started when the test file that reads it starts),
     whichever tests read it.
     """
 
@@ -327,6 +346,14 @@ def _slow_run(config) -> bool:
 
 def pytest_configure(config):
     settings.load_profile("slow" if _slow_run(config) else "ci")
+    workers = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
+    if os.environ.get("PYTEST_XDIST_WORKER") and workers > 1:
+        # pytest-xdist workers share the cores: each worker's BLAS gets its share of the threads, as the
+        # spinning threads of several workers' BLAS on the same cores slow every worker down. (Conversions
+        # run on one BLAS thread anyway; the processes the tests start are not limited.)
+        from threadpoolctl import threadpool_limits
+
+        threadpool_limits(max(1, (os.cpu_count() or 1) // workers), user_api="blas")
 
 
 @pytest.hookimpl(tryfirst=True)

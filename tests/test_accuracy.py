@@ -27,7 +27,8 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import REFEREE, SAMPLES, emitted, reference_direction, reference_solid_angles
+from conftest import (REFEREE, SAMPLES, emitted, reference_direction, reference_solid_angles, sun_sky_map,
+                      write_rgb_exr)
 from usdlightcut import cut_environment
 from usdlightcut.core.effects import EFFECTS
 from usdlightcut.evaluation import (
@@ -230,20 +231,45 @@ def sample_copy_of(tmp_path):
     return copy
 
 
+@pytest.fixture
+def small_sun_sky(tmp_path):
+    """
+    The sun_sky sample's stage over a 32×64 sun and sky of its own: where the command line is under test,
+    not the rig's accuracy on the sample. The glossy truth costs about its map's height (14 s of CPU on the
+    sample's 256 rows, 2 s on 32).
+    """
+    import shutil
+
+    shutil.copytree(os.path.join(SAMPLES, "sun_sky"), tmp_path / "small")
+    write_rgb_exr(tmp_path / "small" / "sun_sky.exr", sun_sky_map(32, 64)[0])
+    return str(tmp_path / "small" / "stage.usda")
+
+
 class TestCommandLine:
-    def test_evaluate_prints_every_effect(self, cli, sample_copy_of):
+    def test_evaluate_prints_every_effect(self, cli, sample_copy_of, small_sun_sky):
         stage = sample_copy_of("sun_sky")
         assert cli(stage, "-n", 64, "-q", "--force").returncode == 0
-        process = cli("evaluate", stage, "--json")
+        process = cli("evaluate", stage, "--effects", "diffuse", "--json")
         assert process.returncode == 0, process.stderr
         report = json.loads(process.stdout)
-        assert set(report["glossy"]) == {"0.2", "0.5", "0.8"}
         # The energy as the cones emit it: 64 lights (the hard rule, E⊥ = W) emit up to 0.1 % more than Σ E⊥
-        # (measured 1 + 7.4e-5: a sun's small cone and the sky's of at most 7.245°); diffuse 0.062 %.
+        # (measured 1 + 7.5e-5: a sun's small cone and the sky's of at most 7.245°); diffuse 0.064 %.
         assert 1.0 - 1e-7 < report["energy"] < 1.001 and report["diffuse"]["relRMS"] < 0.0007
-        assert report["renderCost"]["lights"] == 64
+        assert report["renderCost"]["lights"] == 64 and "glossy" not in report
         text = cli("evaluate", stage, "--effects", "diffuse")
         assert text.returncode == 0 and "diffuse" in text.stdout and "glossy" not in text.stdout
+        # Without --effects, every effect, glossy at its three roughnesses (on a small map: see small_sun_sky).
+        assert cli(small_sun_sky, "-n", 64, "-q", "--force").returncode == 0
+        process = cli("evaluate", small_sun_sky, "--json")
+        assert process.returncode == 0, process.stderr
+        report = json.loads(process.stdout)
+        assert {"energy", "diffuse", "renderCost", "glossy", "shadow"} <= set(report)
+        assert set(report["glossy"]) == {"0.2", "0.5", "0.8"} and report["renderCost"]["lights"] == 64
+        # Distant lights miss a sharper lobe's reflection of the sun more: measured glossy 8.3 %, 1.5 % and
+        # 0.65 % at α = 0.2, 0.5, 0.8, diffuse 0.49 %.
+        glossy = [report["glossy"][alpha]["relRMS"] for alpha in ("0.2", "0.5", "0.8")]
+        assert glossy[0] > glossy[1] > glossy[2] > report["diffuse"]["relRMS"]
+        assert report["diffuse"]["relRMS"] < 0.0055
 
     def test_evaluate_bad_input(self, cli, tmp_path):
         stage = os.path.join(SAMPLES, "sun_sky", "stage.usda")
@@ -251,20 +277,22 @@ class TestCommandLine:
         assert missing.returncode == 2 and missing.stderr.count("\n") == 1 and "Traceback" not in missing.stderr
         assert cli("evaluate", stage, "--effects", "sparkle").returncode == 2
 
-    def test_report_after_converting_and_what_the_dome_modes_do(self, cli, sample_copy_of):
-        stage = sample_copy_of("sun_sky")
+    def test_report_after_converting_and_what_the_dome_modes_do(self, cli, small_sun_sky):
+        # The dome modes' identities hold on any map (a small one: see small_sun_sky); the accuracy of the
+        # sample's 64-light rig is test_evaluate_prints_every_effect's.
+        stage = small_sun_sky
         reports = {}
         for mode, effects in (("replace", "diffuse"), ("hybrid", "diffuse,glossy"), ("add", "diffuse")):
             out = stage.replace("stage.usda", f"{mode}.usda")
             process = cli(stage, "-n", 64, "--dome-mode", mode, "-o", out, "--report-effects", effects, "--json")
             assert process.returncode == 0, process.stderr
             reports[mode] = json.loads(process.stdout)["evaluation"]
-        assert reports["replace"]["diffuse"]["relRMS"] < 0.0007 and "glossy" not in reports["replace"]  # 0.062 %
+        assert reports["replace"]["diffuse"]["relRMS"] < 0.0055 and "glossy" not in reports["replace"]  # 0.49 %
         # Hybrid: the dome keeps its specular, the lights have none.
         assert all(error["relRMS"] < 1e-12 for error in reports["hybrid"]["glossy"].values())
         assert reports["hybrid"]["diffuse"]["relRMS"] == pytest.approx(reports["replace"]["diffuse"]["relRMS"], rel=1e-6)
         # Add: the dome's light counted twice. The error is then the lights themselves, whose RMS differs
-        # from the dome's by at most their own error (the triangle inequality); measured 1 + 6e-5.
+        # from the dome's by at most their own error (the triangle inequality); measured 1 + 7.1e-4.
         assert reports["add"]["diffuse"]["relRMS"] == pytest.approx(1.0, abs=reports["replace"]["diffuse"]["relRMS"])
         # (-n 8: what --report-effects measures does not depend on how N is chosen)
         text = cli(stage, "-n", 8, "-o", stage.replace("stage.usda", "t.usda"), "--report-effects", "shadow")

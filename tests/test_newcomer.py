@@ -197,8 +197,10 @@ def test_the_licence_is_in_the_repository_and_the_wheel(tmp_path):
         shutil.copy(os.path.join(REPO, entry), source / entry)
     for folder in ("usdlightcut", "schemas"):
         shutil.copytree(os.path.join(REPO, folder), source / folder, ignore=ignore)
-    subprocess.run([sys.executable, "-m", "pip", "wheel", str(source), "--no-deps", "-q", "-w", str(tmp_path / "dist")],
-                   check=True, capture_output=True)
+    # With the build backend the test extra installs (setuptools >= 77, as [build-system] asks): an isolated
+    # build would install it afresh each run (~10 s); `pip install .` (README, CI) builds isolated anyway.
+    subprocess.run([sys.executable, "-m", "pip", "wheel", str(source), "--no-deps", "--no-build-isolation", "-q",
+                    "-w", str(tmp_path / "dist")], check=True, capture_output=True)
     (wheel,) = (tmp_path / "dist").glob("usdlightcut-*.whl")
     with zipfile.ZipFile(wheel) as archive:
         licences = [entry for entry in archive.namelist() if entry.endswith(".dist-info/licenses/LICENSE")]
