@@ -12,16 +12,19 @@ import pytest
 from pxr import Gf, Sdf
 
 from usdlightcut.core.colour import BT709_LUMINANCE
+from usdlightcut.core.rig import DistantLight
 from usdlightcut.errors import BadInputError
 from usdlightcut.core.projection.latlong import row_solid_angles, texel_directions
 from usdlightcut.pipeline import compose_rig
 from usdlightcut.render import CONE_SAMPLES, mitsuba_available
+from usdlightcut.render.check import rig_scene
 from usdlightcut.render.cost import CALIBRATION_ROUNDS, multijitter_count
+from usdlightcut.render.scene import camera_sensor, emitter_power, rig_emitters
 from usdlightcut.usd.orientation import light_orientation
 from usdlightcut.usd.dome import read_dome
 from usdlightcut.usd.stage import open_stage
 
-from conftest import SAMPLES
+from conftest import SAMPLES, make_dome_stage, write_rgb_exr
 
 MISSING = mitsuba_available()
 needs_mitsuba = pytest.mark.skipif(MISSING is not None, reason=f"Mitsuba 3 is not installed: {MISSING}")
@@ -121,6 +124,59 @@ class TestComposedDome:
         assert report["evaluatorAtGroundPixels"] < 0.01
 
 
+class TestLightSelection:
+    """
+    Which light a sample takes: every emitter is weighed by the power it
+    sends into a sphere of radius r around the scene, over πr² (PBRT-v4's
+    power sampler). Closed forms: a parallel beam of irradiance E crosses the
+    sphere's disc, πr²·E; a uniform dome of radiance L sends πr²·L dω from
+    each direction, πr²·4πL; a normalised cone of facing irradiance E⊥ and
+    half-angle σ has L = E⊥/(π sin²σ) over 2π(1 − cos σ), πr²·2E⊥/(1 + cos σ).
+    """
+
+    def test_a_directional_light_weighs_its_irradiance_and_a_dome_its_whole_light(self):
+        assert emitter_power(irradiance=np.array([3.0, 3.0, 3.0])) == pytest.approx(3.0, rel=1e-12)
+        # Luminance: a green light weighs BT.709's 0.7152 of its value.
+        assert emitter_power(irradiance=np.array([0.0, 2.0, 0.0])) == pytest.approx(2 * 0.7152, rel=1e-4)
+        uniform = np.full((32, 64, 3), 0.25)
+        assert emitter_power(radiance=uniform) == pytest.approx(4.0 * math.pi * 0.25, rel=1e-12)
+        # A dome of one lit texel: L·Δω, that texel's light (row 5 of 32 spans θ from 5π/32 to 6π/32).
+        texel = np.zeros((32, 64, 3))
+        texel[5, 9] = 7.0
+        solid_angle = 2.0 * math.pi / 64 * (math.cos(5 * math.pi / 32) - math.cos(6 * math.pi / 32))
+        assert emitter_power(radiance=texel) == pytest.approx(7.0 * solid_angle, rel=1e-9)
+
+    @pytest.mark.parametrize("angle", [4.0, 30.0, 120.0])
+    def test_a_cone_light_weighs_its_cones_light_over_its_directions(self, angle):
+        light = DistantLight(np.array([0.0, 1.0, 0.0]), np.array([2.0, 2.0, 2.0]), angle, None, 1.0)
+        emitters = rig_emitters([light])
+        half_angle = math.radians(angle) / 2.0
+        total = sum(emitter["sampling_weight"] for emitter in emitters.values())
+        assert total == pytest.approx(2.0 * 2.0 / (1.0 + math.cos(half_angle)), rel=1e-9)
+        # Its directions share it equally (equal solid angles of one radiance).
+        weights = [emitter["sampling_weight"] for emitter in emitters.values()]
+        assert max(weights) == pytest.approx(min(weights), rel=1e-12) and len(weights) >= CONE_SAMPLES
+
+    @needs_mitsuba
+    def test_mitsuba_picks_a_kept_dome_against_a_key_by_their_powers(self, tmp_path):
+        import mitsuba as mi
+
+        # A uniform dome of L = 0.5; the rig keeps it as a uniform residual of 0.25 beside one delta key of
+        # E⊥ = 2 (luminance): the dome is picked with 4π·0.25 / (4π·0.25 + 2) = π / (π + 2).
+        write_rgb_exr(tmp_path / "sky.exr", np.full((16, 32, 3), 0.5))
+        write_rgb_exr(tmp_path / "residual.exr", np.full((16, 32, 3), 0.25))
+        stage = make_dome_stage(tmp_path, "./sky.exr")
+        rig = compose_rig(stage, _rig_layer(tmp_path, "/World/Sky", "residual.exr", np.array([0.0, 1.0, 0.0]),
+                                            np.array([2.0, 2.0, 2.0]), 0.0))
+        assert rig.dome_mode == "residual" and len(rig.diffuse) == 1
+        sensor = camera_sensor(rig.stage, rig.time, [], np.array([0.0, 1.0, 0.0]), 4, 4)
+        scene, _ = rig_scene(rig, {}, sensor, rig_emitters(rig.diffuse), np.full((16, 32, 3), 0.5))
+        loaded = mi.load_dict(scene)
+        dome = [k for k, emitter in enumerate(loaded.emitters()) if emitter.is_environment()]
+        assert len(dome) == 1 and len(loaded.emitters()) == 2
+        assert loaded.pdf_emitter(dome[0]) == pytest.approx(math.pi / (math.pi + 2.0), rel=1e-5)
+
+
 @pytest.fixture(scope="module")
 def cost(tmp_path_factory):
     """The cost mode on the sun-and-sky sample: its replace rig and a hand-made keys + residual rig."""
@@ -184,9 +240,10 @@ class TestRenderCost:
             for scores in (row["equalSpp"], row["equalTime"]):
                 # Within its noise (measured within ±2.2 σ over ten seeds), and Mitsuba's bilinear sun (2e-4).
                 assert abs(scores["meanRatio"] - 1.0) < 4.0 * scores["meanRatioNoise"] + 1e-3, (row["kind"], scores)
-        # The sun is the dome's noise: taken out as a key, the image at equal samples is quieter (measured
-        # 0.6–0.75 of the dome's noise, at 16 to 64 px).
-        assert residual["equalSpp"]["noise"] < 0.85 * dome["equalSpp"]["noise"]
+        # The sun is the dome's noise: taken out as a key, the image at equal samples is quieter — measured
+        # 0.34–0.44 of the dome's noise over four seeds with the residual weighed by its power (∫L dω), and
+        # 0.6–0.75 (16 to 64 px) when it was weighed by ∫L dω/4, a quarter of its share of the samples.
+        assert residual["equalSpp"]["noise"] < 0.55 * dome["equalSpp"]["noise"]
 
 
 def test_multijitter_counts_are_what_mitsuba_renders():

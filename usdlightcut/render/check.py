@@ -46,6 +46,7 @@ from usdlightcut.render.scene import (
     camera_sensor,
     dome_emitter,
     mitsuba_available,
+    emitter_power,
     rig_emitters,
     scene_pair,
 )
@@ -249,8 +250,8 @@ def rig_scene(rig: ComposedRig, shapes: dict, sensor: dict, emitters: dict,
     lights diffuse surfaces, the dome as the composition has it — its
     texture (a residual rig's, else ``source_rgb``, the source's latlong
     map), emission and rotation — at its diffuse share, sampled against
-    the lights by its light (a diffuse surface under a dome of ∫L dω
-    receives ∫L dω / 4 at most, as under a light of E⊥ that much).
+    the lights by its power (:func:`usdlightcut.render.scene.emitter_power`:
+    its ∫L dω at that share, against each directional light's E⊥).
     Returns the scene and the kept dome's latlong map (None: none kept).
     """
     kept = rig.composed_dome if rig.dome_diffuse > 0 else None
@@ -260,7 +261,7 @@ def rig_scene(rig: ComposedRig, shapes: dict, sensor: dict, emitters: dict,
     envmap = {}
     if rgb is not None:
         radiance = np.maximum(rgb, 0.0) * rig.composed_dome_scale.astype(np.float32)
-        power = _integral(radiance) @ BT709_LUMINANCE * rig.dome_diffuse / 4.0
+        power = emitter_power(radiance=radiance) * rig.dome_diffuse
         envmap = dict(dome_emitter(radiance, kept.rotation), sampling_weight=float(max(power, 1e-12)))
     _, scene = scene_pair(shapes, sensor, envmap, source_diffuse=rig.source_diffuse, emitters=emitters,
                           dome_diffuse=rig.dome_diffuse if rgb is not None else 0.0)

@@ -38,7 +38,7 @@ the time the dome takes at that count).
     (distant lights alone), ``hybrid`` (the dome keeps only its specular:
     lights alone on these diffuse surfaces), ``residual`` (key lights and
     the dome on another texture, the rig layer's, at its emission), ``add``.
-    A kept dome is sampled against the lights by its light
+    A kept dome is sampled against the lights by its power
     (:func:`usdlightcut.render.check.rig_scene`).
 -   **The report**: ``reference`` (``spp``, ``seconds``, ``noise``),
     ``spp`` and ``budgetCpuSeconds``, ``budgetSeconds`` (the dome's CPU

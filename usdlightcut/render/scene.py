@@ -25,8 +25,14 @@ The translation:
     becomes :data:`CONE_SAMPLES` directional lights spread over its cone in
     equal solid angles (:func:`usdlightcut.core.geometry.cone_directions`,
     the evaluator's own cone: 3 rings of 6), together a uniform cone of
-    facing irradiance E⊥, as UsdLux normalises it. Each light is sampled in
-    proportion to its luminance.
+    facing irradiance E⊥, as UsdLux normalises it.
+-   **Which light a sample takes**: Mitsuba's ``path`` integrator picks one
+    emitter per bounce in proportion to its ``sampling_weight``; every
+    emitter's is its *power* as PBRT-v4's power light sampler defines it,
+    the light it delivers into a sphere around the scene over that sphere's
+    cross-section πr² (:func:`emitter_power`): E⊥ for a directional light,
+    ∫L dω for an environment (luminance). The rule is the same for the dome
+    alone, a rig and keys + residual.
 -   **Camera**: the stage's (the RenderSettings' if any, else the first
     Camera), else one framing the gprims that are not flat (a ground plane
     does not set the framing).
@@ -44,11 +50,12 @@ from pxr import Usd, UsdGeom
 
 from usdlightcut.core.colour import BT709_LUMINANCE
 from usdlightcut.core.geometry import cone_directions
+from usdlightcut.core.projection.latlong import row_solid_angles
 from usdlightcut.core.rig import DistantLight
 from usdlightcut.render.shapes import local_to_world
 
-__all__ = ["mitsuba_available", "envmap_rows", "dome_emitter", "rig_emitters", "camera_sensor", "scene_pair",
-           "CONE_SAMPLES", "MAX_DEPTH"]
+__all__ = ["mitsuba_available", "envmap_rows", "dome_emitter", "emitter_power", "rig_emitters", "camera_sensor",
+           "scene_pair", "CONE_SAMPLES", "MAX_DEPTH"]
 
 #: Directional lights per cone light (3 rings of 6 in equal solid angles).
 CONE_SAMPLES = 18
@@ -100,6 +107,35 @@ def dome_emitter(radiance: np.ndarray, rotation: np.ndarray) -> dict:
             "to_world": mi.ScalarTransform4f(to_world.tolist())}
 
 
+def emitter_power(*, irradiance: np.ndarray | None = None, radiance: np.ndarray | None = None) -> float:
+    """
+    An emitter's sampling weight: the luminance power it delivers into a
+    sphere of radius r around the scene, over πr² (PBRT-v4's ``Phi`` of a
+    ``DistantLight``, π r² E, and of an ``ImageInfiniteLight``, π r² ∫L dω,
+    both divided by π r²): ``irradiance`` E (RGB) of a directional light
+    gives E_Y; a latlong ``radiance`` map (H × W × 3) gives its ∫L_Y dω.
+
+    A parallel beam of irradiance E crosses the sphere's disc of πr²: πr²E.
+    An environment sends πr²·L(ω)dω from each direction: πr²∫L dω. Selection
+    by this power is what PBRT's power sampler does; it weighs a dome by all
+    the light it sends, where the irradiance of a surface facing it (∫L dω/4
+    for a uniform dome) would count only the quarter one face receives,
+    against a directional light's full E⊥.
+
+    Examples
+    --------
+    >>> emitter_power(irradiance=np.array([2.0, 2.0, 2.0]))
+    2.0
+    >>> round(emitter_power(radiance=np.ones((8, 16, 3))) / math.pi, 12)  # a uniform dome of L = 1: 4π
+    4.0
+    """
+    if irradiance is not None:
+        return float(np.asarray(irradiance, np.float64) @ BT709_LUMINANCE)
+    height, width = radiance.shape[:2]
+    integral = np.einsum("hwc,h->c", np.asarray(radiance, np.float64), row_solid_angles(height, width))
+    return float(integral @ BT709_LUMINANCE)
+
+
 #: Solid angle (sr) one directional emitter of a cone light stands for at
 #: most (about 4° apart): a wide cone's shadow is then a smooth penumbra, as a
 #: renderer sampling the cone draws it, not CONE_SAMPLES hard ones. Measured on
@@ -125,7 +161,8 @@ def rig_emitters(lights: list[DistantLight], samples: int = CONE_SAMPLES) -> dic
     ``normalize = true``) and emit ``Σ E⊥ / Σ cos γ = E⊥·2/(1 + cos θ)``, the
     cone's ``∫ L dω`` (the midpoint rule is exact for the rings' cos γ). A
     cone wider than the hemisphere is the hemisphere, as the evaluator's cap
-    kernel reads it. Each emitter is sampled in proportion to its luminance.
+    kernel reads it. Each emitter's sampling weight is its power
+    (:func:`emitter_power`): the light's together, its cone's ∫L dω.
     """
     emitters = {}
     for index, light in enumerate(lights):
@@ -137,7 +174,7 @@ def rig_emitters(lights: list[DistantLight], samples: int = CONE_SAMPLES) -> dic
             emitters[f"light{index:05d}_{k:04d}"] = {
                 "type": "directional", "direction": (-direction).tolist(),
                 "irradiance": {"type": "rgb", "value": irradiance.tolist()},
-                "sampling_weight": float(max(irradiance @ BT709_LUMINANCE, 1e-12)),
+                "sampling_weight": max(emitter_power(irradiance=irradiance), 1e-12),
             }
     return emitters
 
