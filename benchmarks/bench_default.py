@@ -241,7 +241,9 @@ def budget_note(run: Run) -> str:
     cached = {"choice": "; the choice from the dome cache", "truth": "; the truth from the dome cache"}.get(
         budget.get("cache"), "")
     # "dome truth" is what the conversion waited for it; it is computed beside the first rig.
-    beside = f"; the truth took {budget['truthSeconds']:.2f} s beside the first rig" if "truthSeconds" in budget else ""
+    # (A choice read from the cache carries its cold run's numbers: no truth was computed.)
+    computed = "truthSeconds" in budget and budget.get("cache") != "choice"
+    beside = f"; the truth took {budget['truthSeconds']:.2f} s beside the first rig" if computed else ""
     return (f"N = {budget['n']}, {len(budget['steps'])} N tried "
             f"({' '.join(str(step['n']) for step in budget['steps'])}){cached}; {errors}{beside}")
 
