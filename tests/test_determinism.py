@@ -11,14 +11,20 @@ laptop sets differently).
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
-from conftest import SAMPLES
+import usdlightcut.core.cut as cut_module
+import usdlightcut.evaluation.reference as reference_module
+from conftest import SAMPLES, sun_sky_map
+from usdlightcut.core.cut import cut_environment
+from usdlightcut.evaluation import DomeReference
 
 
 @pytest.mark.parametrize("sample", ["sun_sky"])
@@ -33,3 +39,32 @@ def test_the_layer_does_not_depend_on_the_blas_thread_count(tmp_path, sample):
                         "--no-cache", "-q"], check=True, env=environment, cwd=tmp_path)
         layers.append(output.read_bytes())
     assert layers[0] == layers[1]
+
+
+def test_work_beside_the_main_thread_gives_what_it_gives_alone(monkeypatch):
+    # The evaluator's effects, and the cut's fit targets, are made in threads beside the main one
+    # (usdlightcut.core.background): their numbers must be those of one after the other.
+    rgb = sun_sky_map(64, 128)[0]
+    options = dict(scale=np.ones(3), rotation=np.eye(3), up=np.array([0.0, 1.0, 0.0]),
+                   effects=("diffuse", "glossy", "shadow"), glossy_alpha=(0.25,))
+
+    def measured():
+        lights = cut_environment(rgb, 24).lights
+        report = DomeReference(rgb, **options).evaluate(lights)
+        return lights, json.dumps(report, sort_keys=True, default=float)
+
+    beside = measured()
+
+    class Alone:  # what Background gives, made in the caller's thread
+        def __init__(self, function, *arguments, **keywords):
+            self.value = function(*arguments, **keywords)
+
+        def result(self):
+            return self.value, 0.0
+
+    monkeypatch.setattr(reference_module, "each_beside", lambda function, items: [function(i) for i in items])
+    monkeypatch.setattr(cut_module, "Background", Alone)
+    alone = measured()
+    assert beside[1] == alone[1]
+    for a, b in zip(beside[0], alone[0], strict=True):
+        assert a.direction.tobytes() == b.direction.tobytes() and a.illuminance.tobytes() == b.illuminance.tobytes()

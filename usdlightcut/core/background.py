@@ -17,7 +17,7 @@ import threading
 from time import perf_counter
 from typing import Callable
 
-__all__ = ["Background"]
+__all__ = ["Background", "each_beside"]
 
 
 class Background:
@@ -54,3 +54,20 @@ class Background:
         if len(self._outcome) == 1:
             raise self._outcome[0]
         return self._outcome
+
+
+def each_beside(function: Callable, items) -> list:
+    """
+    ``[function(item) for item in items]``, the first in this thread and
+    the others each in a :class:`Background` beside it, in order; the first
+    exception raised here (this thread's, then the others' in order).
+
+    >>> each_beside(lambda n: n * n, [1, 2, 3])
+    [1, 4, 9]
+    """
+    items = list(items)
+    if len(items) < 2:
+        return [function(item) for item in items]
+    others = [Background(function, item) for item in items[1:]]
+    first = function(items[0])
+    return [first] + [other.result()[0] for other in others]

@@ -12,6 +12,8 @@ This module knows nothing of USD.
 
 from __future__ import annotations
 
+import threading
+
 import numpy as np
 
 from usdlightcut.core.projection.latlong import block_sums, coarser_block_sums, row_solid_angles
@@ -39,14 +41,23 @@ class BlockSums:
     def __init__(self, rgb: np.ndarray):
         self.rgb = rgb
         self._sums: dict[int, tuple] = {}
+        # Truths of several effects may ask at once (DomeReference). Every block side is a power of two
+        # (usdlightcut.core.irradiance.block_size), so a coarser level is the same halvings of the finest
+        # whichever levels between were made first: what a truth reads does not depend on the others'.
+        self._lock = threading.Lock()
 
     @property
     def finest(self) -> int | None:
         """The smallest block side computed so far (None before any)."""
-        return min(self._sums, default=None)
+        with self._lock:
+            return min(self._sums, default=None)
 
     def __call__(self, block: int) -> tuple[np.ndarray, np.ndarray]:
         """``(energy, moment)`` of the blocks of side ``block``, shapes ``(B, 3)`` and ``(B, 3, 3)``."""
+        with self._lock:
+            return self._made(block)
+
+    def _made(self, block: int) -> tuple[np.ndarray, np.ndarray]:
         if block not in self._sums:
             # A finer block whose side divides this one by a power of two: sum 2×2 groups of it.
             finer = [b for b in self._sums if b < block and block % b == 0 and (block // b) & (block // b - 1) == 0]

@@ -18,6 +18,7 @@ import math
 
 import numpy as np
 
+from usdlightcut.core.background import each_beside
 from usdlightcut.core.colour import BT709_LUMINANCE
 from usdlightcut.core.effects import EFFECTS
 from usdlightcut.core.irradiance import block_size
@@ -85,7 +86,10 @@ def _cells(truth, fraction: float) -> int:
 class DomeReference:
     """
     The dome's truth for each of ``effects``, computed once, against which
-    any number of rigs are then measured with :meth:`evaluate`.
+    any number of rigs are then measured with :meth:`evaluate`. Each
+    effect's truths are made, and measured, beside the others' (threads:
+    :func:`usdlightcut.core.background.each_beside`), with the numbers they
+    have one after the other (``tests/test_determinism.py``).
 
     Parameters
     ----------
@@ -178,12 +182,12 @@ class DomeReference:
             self.energy = restored.pop("energy")
         dome = Dome(rgb, scale, np.asarray(rotation, np.float64), self.weights, sums, self.energy,
                     np.asarray(up, np.float64), tuple(glossy_alpha), float(accuracy))
-        try:
-            self.truths = {
-                effect: tuple(truth(dome, fraction[effect], None if restored is None else restored[effect][index])
-                              for index, truth in enumerate(TRUTHS[effect]))
-                for effect in self.effects
-            }
+        def made(effect: str) -> tuple:
+            return tuple(truth(dome, fraction[effect], None if restored is None else restored[effect][index])
+                         for index, truth in enumerate(TRUTHS[effect]))
+
+        try:  # each effect's truths beside the others' (each reads only the shared block sums)
+            self.truths = dict(zip(self.effects, each_beside(made, self.effects)))
         except KeyError as missing:
             raise ValueError(f"the saved truths lack {missing}") from None
 
@@ -258,15 +262,21 @@ class DomeReference:
         if dome_lights:  # a kept dome of another texture: its light (the source's less what it lacks) is carried too
             carried += dome_diffuse * self.energy
         report: dict = {"energy": carried / self.energy if self.energy > 0 else math.nan}
-        for effect, truths in self.truths.items():
+
+        def measured(effect: str) -> dict:
+            truths, part = self.truths[effect], dict(report)
             for truth in truths:
-                report.update(truth.measure(rig, report))
+                part.update(truth.measure(rig, part))
             for _ in range(3):  # a round or two: the error moves by less than the bound it had
-                target = self._tightened(truths[0], report.get(effect))
+                target = self._tightened(truths[0], part.get(effect))
                 if target is None or not truths[0].tighten(target):
                     break
                 for truth in truths:
-                    report.update(truth.measure(rig, report))
+                    part.update(truth.measure(rig, part))
+            return {key: value for key, value in part.items() if key not in report}
+
+        for part in each_beside(measured, self.effects):  # each effect beside the others, reported in order
+            report.update(part)
         report["aggregation"] = self.aggregation
         return report
 
