@@ -23,7 +23,7 @@ from usdlightcut.budget import Plan, choose_n, plan_effects
 from usdlightcut.core.animation import emission_animation
 from usdlightcut.cache import ArrayCache, open_cache
 from usdlightcut.cut_cache import DeferredTable, cached_cuts
-from usdlightcut.core.cut import CutResult, checked_map, cut_environment, energy_table
+from usdlightcut.core.cut import CutResult, cut_environment, energy_table
 from usdlightcut.core.geometry import world_up
 from usdlightcut.core.methods import method_named
 from usdlightcut.conversion import Conversion
@@ -118,8 +118,9 @@ def _environment(dome: DomeSource, options: ConvertOptions, warnings: list[str],
     timings.update(environment.timings)
     warnings.extend(_bad_texel_warning(environment.texture.bad_texels, options.bad_texels))
     rgb = environment.texture.rgb
-    checked_map(rgb)
 
+    # The table's making checks the map (energy_table); a cut read from the cache was made from this
+    # very map (its key holds the texture's bytes and the repair rule), checked then: no second pass.
     def made() -> SummedAreaTable:
         start = perf_counter()
         table = energy_table(rgb, dome.radiance_scale, environment.color_space[1])

@@ -13,7 +13,7 @@ rotation and luminance weights, and N; the next run that asks for it reads
 it back in a millisecond instead of cutting and fitting again (a 4096×2048
 map's energy table, statistics and fit cost ~1 s). The layer written from it
 is the one a cold run writes, byte for byte
-(``tests/test_cache.py``); an entry the cache finds damaged is a miss.
+(``tests/test_dome_cache.py``); an entry the cache finds damaged is a miss.
 
 This replaces keeping the energy table (64 MiB at 4096×2048, written on
 every cold run in ~0.2 s to save ~0.1 s of a warm one): a run that needs the

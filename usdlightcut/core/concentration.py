@@ -38,7 +38,7 @@ import math
 
 import numpy as np
 
-__all__ = ["filled_solid_angle", "cap_half_angle"]
+__all__ = ["filled_solid_angle", "row_luminance_sums", "cap_half_angle"]
 
 #: Texels of a band summed at a time (float64 luminance: 8 MiB).
 _BAND_TEXELS = 1 << 20
@@ -52,16 +52,30 @@ def filled_solid_angle(rgb: np.ndarray, region, weights: np.ndarray, solid_angle
     One pass over its texels, in bands, in float64.
     """
     row0, row1, col0, col1 = region
-    weights = np.asarray(weights, np.float64)
-    band = max(1, _BAND_TEXELS // max(1, col1 - col0))
-    energy = square = 0.0
-    for row in range(row0, row1, band):
-        stop = min(row1, row + band)
-        luminance = rgb[row:stop, col0:col1] @ weights
-        solid_angle = solid_angles[row:stop]
-        energy += float(solid_angle @ luminance.sum(axis=1))
-        square += float(solid_angle @ np.einsum("ij,ij->i", luminance, luminance))
+    sums, squares = row_luminance_sums(rgb[row0:row1, col0:col1], weights)
+    energy, square = float(solid_angles[row0:row1] @ sums), float(solid_angles[row0:row1] @ squares)
     return energy * energy / square if square > 0.0 else 0.0
+
+
+def row_luminance_sums(texels: np.ndarray, weights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """
+    Per row of ``texels`` ``(h, w, 3)``, ``(Σ Y, Σ Y²)`` with ``Y = texels ·
+    weights``, in float64, a band of rows at a time (the luminance of a
+    band, not of the whole rectangle, in memory).
+
+    >>> sums, squares = row_luminance_sums(np.full((2, 3, 3), 2.0), np.full(3, 0.5))
+    >>> sums.tolist(), squares.tolist()
+    ([9.0, 9.0], [27.0, 27.0])
+    """
+    height, width = texels.shape[:2]
+    weights = np.asarray(weights, np.float64)
+    sums, squares = np.empty(height), np.empty(height)
+    band = max(1, _BAND_TEXELS // max(1, width))
+    for row in range(0, height, band):
+        luminance = texels[row : row + band] @ weights
+        sums[row : row + band] = luminance.sum(axis=1)
+        squares[row : row + band] = np.einsum("ij,ij->i", luminance, luminance)
+    return sums, squares
 
 
 def cap_half_angle(solid_angle: float) -> float:

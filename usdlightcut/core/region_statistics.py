@@ -31,6 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 from threadpoolctl import threadpool_limits
 
+from usdlightcut.core.concentration import row_luminance_sums
 from usdlightcut.core.projection.latlong import column_azimuths, row_polar_centres, row_solid_angles
 from usdlightcut.core.rig import Region
 
@@ -164,13 +165,13 @@ class RegionStatistics:
             r0, r1, c0, c1 = region
             weights, whole = self.rows.weights, self._columns(c0, c1)
             if whole is None:
-                squares = _texel_squares(self.rgb[r0:r1, c0:c1], weights)
+                squares = row_luminance_sums(self.rgb[r0:r1, c0:c1], weights)[1]
             else:
                 first, last = whole
                 squares = self._squares.rows(r0, r1)[:, first:last].sum(axis=1)
                 for a, b in ((c0, first * self.block), (last * self.block, c1)):
                     if b > a:
-                        squares += _texel_squares(self.rgb[r0:r1, a:b], weights)
+                        squares += row_luminance_sums(self.rgb[r0:r1, a:b], weights)[1]
             statistics = self(region)
             square = float(self.rows.solid_angle[r0:r1] @ squares)
             energy = 0.0 if statistics is None else statistics[1]
@@ -200,17 +201,6 @@ class _BandedTable:
                     self.values[rows] = self.make(rows)
             self.made[missing] = True
         return self.values[r0:r1]
-
-
-def _texel_squares(texels: np.ndarray, weights: np.ndarray) -> np.ndarray:
-    """Per row of ``texels`` ``(h, w, 3)``, ``Σ Y²`` with ``Y = texels · weights``, in float64, in bands."""
-    height, width = texels.shape[:2]
-    squares = np.empty(height)
-    step = max(1, (1 << 20) // max(1, width))  # 8 MiB of float64 luminance at a time
-    for row in range(0, height, step):
-        luminance = texels[row : row + step] @ weights
-        squares[row : row + step] = np.einsum("ij,ij->i", luminance, luminance)
-    return squares
 
 
 def _block_squares(rgb: np.ndarray, weights: np.ndarray, block: int) -> np.ndarray:
