@@ -71,42 +71,58 @@ def _scaled(light: DistantLight, factor: float) -> DistantLight:
     return DistantLight(light.direction, light.illuminance * factor, light.angle, light.region, 0.0)
 
 
-def _illuminance(light: UsdLux.LightAPI, angle: float, time: Usd.TimeCode) -> np.ndarray:
+#: The UsdLux inputs a DistantLight is read by, each with the fallback where it resolves to none
+#: (blocked); read by name on the prim (the schema's getters cost as much again per light).
+_INPUTS = {
+    "intensity": ("inputs:intensity", 1.0), "exposure": ("inputs:exposure", 0.0),
+    "color": ("inputs:color", (1.0, 1.0, 1.0)), "enableColorTemperature": ("inputs:enableColorTemperature", False),
+    "colorTemperature": ("inputs:colorTemperature", 6500.0), "normalize": ("inputs:normalize", False),
+    "angle": ("inputs:angle", 0.53), "diffuse": ("inputs:diffuse", 1.0), "specular": ("inputs:specular", 1.0),
+}
+
+
+def _input(prim: Usd.Prim, name: str, time: Usd.TimeCode):
+    attribute, fallback = _INPUTS[name]
+    return value_at(prim.GetAttribute(attribute), time, fallback)
+
+
+def _illuminance(prim: Usd.Prim, angle: float, time: Usd.TimeCode) -> list[float]:
     """E⊥ (RGB) of a DistantLight of cone ``angle`` by the UsdLux specification."""
-    value = float(value_at(light.GetIntensityAttr(), time, 1.0)) * 2.0 ** float(value_at(light.GetExposureAttr(), time, 0.0))
-    rgb = value * np.array(value_at(light.GetColorAttr(), time, (1.0, 1.0, 1.0)), np.float64)
-    if value_at(light.GetEnableColorTemperatureAttr(), time, False):
-        kelvin = float(value_at(light.GetColorTemperatureAttr(), time, 6500.0))
+    value = float(_input(prim, "intensity", time)) * 2.0 ** float(_input(prim, "exposure", time))
+    color = _input(prim, "color", time)  # indexed: iterating a Gf vector costs ten times as much
+    rgb = [value * float(color[0]), value * float(color[1]), value * float(color[2])]
+    if _input(prim, "enableColorTemperature", time):
+        kelvin = float(_input(prim, "colorTemperature", time))
         if not math.isfinite(kelvin):  # usd-core's blackbody crashes the process on NaN
-            raise BadInputError(f"{light.GetPrim().GetPath()}: inputs:colorTemperature is {kelvin}; it must be finite")
-        rgb = rgb * blackbody_rgb(kelvin)
-    if angle > 0 and not value_at(light.GetNormalizeAttr(), time, False):
+            raise BadInputError(f"{prim.GetPath()}: inputs:colorTemperature is {kelvin}; it must be finite")
+        rgb = [channel * float(factor) for channel, factor in zip(rgb, blackbody_rgb(kelvin))]
+    if angle > 0 and not _input(prim, "normalize", time):
         # Not normalized: intensity is the disc's radiance L, and E⊥ = L · π·sin²(angle/2),
         # the disc's projected solid angle.
-        rgb = rgb * math.pi * math.sin(math.radians(min(angle, 180.0)) / 2.0) ** 2
+        square = math.sin(math.radians(min(angle, 180.0)) / 2.0) ** 2
+        rgb = [channel * math.pi * square for channel in rgb]
     return rgb
 
 
 def _read_one(prim: Usd.Prim, time: Usd.TimeCode, profile, transforms: UsdGeom.XformCache) -> ReadLight:
-    light = UsdLux.LightAPI(prim)
-    angle = float(value_at(UsdLux.DistantLight(prim).GetAngleAttr(), time, 0.53))
-    rgb = _illuminance(light, angle, time)
+    angle = float(_input(prim, "angle", time))
+    rgb = _illuminance(prim, angle, time)
     z = transforms.GetLocalToWorldTransform(prim).TransformDir(Gf.Vec3d(0.0, 0.0, 1.0))
     length = z.GetLength()
     # Checked on the three floats themselves: numpy on a 3-vector costs more than the reading (usdlightcut diff).
-    if not (all(math.isfinite(value) and value >= 0 for value in rgb.tolist()) and math.isfinite(angle)
+    if not (all(math.isfinite(value) and value >= 0 for value in rgb) and math.isfinite(angle)
             and length > 0 and math.isfinite(length)):
         raise BadInputError(
-            f"{prim.GetPath()}: E⊥ {rgb.tolist()}, angle {angle} or its transform is not a finite, "
-            "non-negative light"
+            f"{prim.GetPath()}: E⊥ {rgb}, angle {angle} or its transform is not a finite, non-negative light"
         )
+    rgb = np.array(rgb)
     if profile is not None:
         rgb, angle = profile.read(rgb, angle)
     return ReadLight(
         path=str(prim.GetPath()),
-        light=DistantLight(np.array(z) / length, rgb, angle, _WHOLE_MAP, 0.0),
-        diffuse=float(value_at(light.GetDiffuseAttr(), time, 1.0)),
-        specular=float(value_at(light.GetSpecularAttr(), time, 1.0)),
+        light=DistantLight(np.array((z[0], z[1], z[2])) / length, rgb, angle, _WHOLE_MAP, 0.0),
+        diffuse=float(_input(prim, "diffuse", time)),
+        specular=float(_input(prim, "specular", time)),
     )
 
 
