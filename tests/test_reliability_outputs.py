@@ -147,9 +147,9 @@ def test_class_13_a_failing_rename_says_what_was_replaced(tmp_path, monkeypatch)
         renamed.append(target)
         replace(source, target)
 
-    monkeypatch.setattr(files.os, "replace", second_fails)
+    monkeypatch.setattr(files.os, "replace", second_fails)  # os.replace itself: no dome cache to write with it
     with pytest.raises(BadInputError, match=r"cannot write '.*rig.usda': Input/output error \(already replaced: '.*rig.json'\)"):
-        convert(stage, n=4, output=str(tmp_path / "rig.usda"), json_path=str(tmp_path / "rig.json"))
+        convert(stage, n=4, output=str(tmp_path / "rig.usda"), json_path=str(tmp_path / "rig.json"), cache=False)
     assert leftovers(tmp_path) == []
     assert not (tmp_path / "rig.usda").exists()  # the rig is renamed last: its presence means all are in place
 

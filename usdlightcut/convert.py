@@ -106,14 +106,14 @@ def _cache_key(dome: DomeSource, environment: Environment, options: ConvertOptio
 
 
 def _environment(dome: DomeSource, options: ConvertOptions, warnings: list[str], timings: dict,
-                 progress: Progress) -> tuple[Environment, SummedAreaTable]:
+                 progress: Progress, cache: ArrayCache) -> tuple[Environment, SummedAreaTable]:
     """
     The dome's texture as latlong and its energy table, made when first read
     (a dark dome refused then): a run whose cuts all come from the dome cache
-    (:mod:`usdlightcut.cut_cache`) reads the texture and no more.
+    (:mod:`usdlightcut.cut_cache`) hashes the texture's bytes and no more.
     """
     environment = load_environment(dome, bad_texels=options.bad_texels, colorspace=options.colorspace,
-                                   layer=options.layer, progress=progress)
+                                   layer=options.layer, progress=progress, cache=cache)
     timings.update(environment.timings)
     warnings.extend(_bad_texel_warning(environment.texture.bad_texels, options.bad_texels))
 
@@ -150,7 +150,7 @@ def _cut_maker(dome: DomeSource, environment: Environment, options: ConvertOptio
             table=table, luminance_weights=weights, **hints), weights, scale, rotation)
 
     cached = cached_cuts(cut, cache, _cache_key(dome, environment, options), scale=dome.radiance_scale,
-                         rotation=dome.rotation, luminance_weights=weights, size=environment.texture.rgb.shape)
+                         rotation=dome.rotation, luminance_weights=weights, size=(*environment.texture.shape, 3))
     return lambda n, **hints: in_texture_texels(cached(n, **hints), environment.cut_factor)
 
 
@@ -286,8 +286,8 @@ def convert(stage_path: str, options: ConvertOptions | None = None, *, progress:
     timings["stage"] = perf_counter() - start
 
     cache = open_cache(options.cache)
-    environment, table = _environment(dome, options, warnings, timings, progress)
-    rgb, weights = environment.texture.rgb, environment.color_space[1]
+    environment, table = _environment(dome, options, warnings, timings, progress, cache)
+    weights = environment.color_space[1]
     cut_at = _cut_maker(dome, environment, options, table, cache)
     result, budget, residual, plan, options = _rig(stage_path, options, read, environment, table, cut_at,
                                                    dome_mode_rule, outputs, timings, progress, cache)
@@ -307,8 +307,9 @@ def convert(stage_path: str, options: ConvertOptions | None = None, *, progress:
         record = RigRecord(stage_path, dome, options, n, environment.digest, environment.color_space,
                            _budget_record(options, budget, read.plan, dome_mode_rule),
                            source_stage_metadata(read.stage.GetRootLayer()))
-        write_outputs(record, read.stage, rgb, result, table,
-                      animation=emission_animation(rgb, result.lights, dome, weights), levels=levels,
+        animation = emission_animation(environment.texture.rgb, result.lights, dome, weights) \
+            if dome.emission_animation else None
+        write_outputs(record, read.stage, environment.texture, result, table, animation=animation, levels=levels,
                       residual=residual)
     timings["write"] = perf_counter() - start
     progress.done()
@@ -390,7 +391,7 @@ def _cut(options: ConvertOptions, environment: Environment, dome: DomeSource, pl
         timings.update({key: value for key, value in result.timings.items() if key != "energy table"})
         return result, None
     result, budget, budget_timings = choose_n(
-        environment.texture.rgb, cut_at, plan, table=table, sampler=method_named(options.method).sampler,
+        environment.texture, cut_at, plan, table=table, sampler=method_named(options.method).sampler,
         scale=dome.radiance_scale, rotation=dome.rotation, luminance_weights=environment.color_space[1],
         up=world_up(dome.up_axis), tolerance=options.tolerance, max_n=_largest_n(options), progress=progress,
         cache=cache if cache.enabled else None, key=_cache_key(dome, environment, options), keep=keep,

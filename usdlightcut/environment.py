@@ -7,12 +7,21 @@ A dome's texture as the cut and the evaluator need it
 asset resolver inside a package — hashes its bytes (a file's while it
 decodes), finds its layout and colour space, and resamples it to latlong. A constant dome (no texture)
 is a small uniform map.
+
+With the dome cache (:mod:`usdlightcut.cache`), what a decode learnt of a
+texture file (its size, channels, bad texels, layout …) is kept under the
+hash of its bytes, and the file's state (size, times, inode) under its
+path. A later run that finds both hashes the file first — never trusting
+its state — and, when the bytes are the same, decodes the pixels only if
+something reads them (:class:`~usdlightcut.texture.DeferredTexture`): a
+conversion whose cuts and choice come from the cache then costs a hash.
 """
 
 from __future__ import annotations
 
 import functools
 import hashlib
+import json
 import os
 import threading
 from dataclasses import dataclass, field, replace
@@ -26,13 +35,18 @@ from usdlightcut.core.projection.reduction import ExactCentroids, reduced_latlon
 from usdlightcut.core.projection.resample import detect_layout, to_latlong
 from usdlightcut.errors import BadInputError, require_file
 from usdlightcut.progress import Progress
-from usdlightcut.texture import Texture, constant_texture, load_texture
+from usdlightcut.texture import DeferredTexture, Texture, constant_texture, load_texture
 from usdlightcut.usd.stage import read_texture_bytes
+from usdlightcut.version import code_digest
 
 __all__ = ["Environment", "load_environment", "texture_hash"]
 
 #: Bytes of a texture file read at a time to hash it.
 HASH_CHUNK = 1 << 20
+
+#: The dome cache's kinds of this module: a file's state → the hash of its
+#: bytes; the hash (and how it is read) → what its decode found.
+SEEN_KIND, FACTS_KIND = "texture-seen", "texture-facts"
 
 
 @dataclass
@@ -184,12 +198,16 @@ def _layout(dome, texture) -> tuple[str, str]:
 
 
 def load_environment(dome, *, bad_texels: str = "zero", colorspace: str | None = None, layer: str | None = None,
-                     progress: Progress | None = None) -> Environment:
+                     progress: Progress | None = None, cache=None) -> Environment:
     """
     Read the texture of ``dome`` (:func:`usdlightcut.usd.dome.read_dome`),
     find its layout and colour space, and resample it to latlong. ``layer``:
     the EXR layer (or part) to read, else the one the rule of
-    :mod:`usdlightcut.texture` chooses.
+    :mod:`usdlightcut.texture` chooses. ``cache``: an
+    :class:`~usdlightcut.cache.ArrayCache` that remembers the file (see the
+    module docstring); its texture is then a
+    :class:`~usdlightcut.texture.DeferredTexture` when the file's bytes are
+    those of an earlier run.
 
     Raises
     ------
@@ -198,6 +216,9 @@ def load_environment(dome, *, bad_texels: str = "zero", colorspace: str | None =
         was read.
     """
     progress = progress or Progress(enabled=False)
+    remembered = _remembered_environment(dome, cache, bad_texels, colorspace, layer)
+    if remembered is not None:
+        return remembered
     timings = {}
     start = perf_counter()
     with progress.step("loading texture"):
@@ -216,4 +237,82 @@ def load_environment(dome, *, bad_texels: str = "zero", colorspace: str | None =
             except ValueError as error:
                 raise BadInputError(f"texture {dome.texture_asset!r}: {error}") from None
         timings["resample"] = perf_counter() - start
+    _remember(dome, cache, bad_texels, layer, texture, digest, layout, layout_reason)
     return Environment(texture, digest, layout, layout_reason, color_space, timings)
+
+
+def _file_state(dome) -> dict | None:
+    """The state of a plain texture file (not a package's, not a constant dome) as a cache key, or None."""
+    if not dome.texture_asset or _in_package(dome):
+        return None
+    try:
+        status = os.stat(dome.texture_path)
+    except OSError:
+        return None
+    return {"path": os.path.abspath(dome.texture_path), "size": status.st_size, "modified": status.st_mtime_ns,
+            "changed": status.st_ctime_ns, "inode": status.st_ino}
+
+
+def _facts_key(digest: str, dome, bad_texels: str, layer: str | None) -> dict:
+    return {"texture": digest, "format": dome.texture_format, "badTexels": bad_texels, "layer": layer,
+            "code": code_digest()}
+
+
+def _remember(dome, cache, bad_texels: str, layer: str | None, texture: Texture, digest: str, layout: str,
+              layout_reason: str) -> None:
+    """Keep what this decode found of the file, and the file's state, for the next run (:func:`_remembered_environment`)."""
+    state = _file_state(dome) if cache is not None and cache.enabled else None
+    if state is None:
+        return
+    facts = {"shape": list(texture.shape), "channels": texture.channels, "envmap": texture.envmap,
+             "badTexels": texture.bad_texels, "chromaticities": texture.chromaticities, "layer": texture.layer,
+             "part": texture.part, "pixelType": texture.pixel_type, "layout": layout, "layoutReason": layout_reason}
+    if cache.put(FACTS_KIND, _facts_key(digest, dome, bad_texels, layer), {"facts": _json_bytes(facts)}):
+        cache.put(SEEN_KIND, state, {"digest": _json_bytes(digest)})
+
+
+def _json_bytes(value) -> np.ndarray:
+    return np.frombuffer(json.dumps(value, sort_keys=True).encode(), np.uint8)
+
+
+def _remembered_environment(dome, cache, bad_texels: str, colorspace: str | None, layer: str | None):
+    """
+    The environment of a file an earlier run decoded, its pixels deferred,
+    if the cache remembers its state and its facts and its bytes hash as
+    they did then; else None (decode it).
+    """
+    state = _file_state(dome) if cache is not None and cache.enabled else None
+    seen = None if state is None else cache.get(SEEN_KIND, state)
+    if seen is None:
+        return None
+    digest = json.loads(bytes(seen["digest"]).decode())
+    found = cache.get(FACTS_KIND, _facts_key(digest, dome, bad_texels, layer))
+    if found is None:
+        return None
+    start = perf_counter()
+    before = _texture_state(dome)
+    if texture_hash(dome) != digest:
+        return None  # new bytes under the same state: decoded as any new file
+    if _texture_state(dome) != before:
+        raise BadInputError(f"texture {dome.texture_asset!r} changed while it was being read; run again")
+    facts = json.loads(bytes(found["facts"]).decode())
+
+    def load() -> np.ndarray:
+        texture = _load_dome_texture(dome, bad_texels, layer)
+        if _texture_state(dome) != before:
+            raise BadInputError(f"texture {dome.texture_asset!r} changed while it was being read; run again")
+        rgb = texture.rgb
+        if facts["layout"] != "latlong":
+            try:
+                rgb = to_latlong(rgb, facts["layout"])
+            except ValueError as error:
+                raise BadInputError(f"texture {dome.texture_asset!r}: {error}") from None
+        return rgb
+
+    chromaticities = None if facts["chromaticities"] is None else tuple(facts["chromaticities"])
+    texture = DeferredTexture(facts["shape"], load, channels=facts["channels"], envmap=facts["envmap"],
+                              bad_texels=facts["badTexels"], chromaticities=chromaticities, layer=facts["layer"],
+                              part=facts["part"], pixel_type=facts["pixelType"])
+    color_space = resolve_color_space(colorspace, dome.texture_color_space, texture.chromaticities)
+    return Environment(texture, digest, facts["layout"], facts["layoutReason"], color_space,
+                       {"texture": perf_counter() - start})

@@ -30,6 +30,7 @@ from usdlightcut.core.sampling import SummedAreaTable, sample_regions
 from usdlightcut.errors import BadInputError
 from usdlightcut.options import ConvertOptions
 from usdlightcut.paths import portable_path, preview_step_paths
+from usdlightcut.texture import Texture
 from usdlightcut.usd.layer import build_rig_layer
 from usdlightcut.usd.wrapper import build_wrapper_layer, sublayer_path
 from usdlightcut.usd.dome import DomeSource, dome_inputs_hash
@@ -190,7 +191,7 @@ def _previews(record: RigRecord, rgb: np.ndarray, result: CutResult, table: Summ
     return pictures
 
 
-def _texts(record: RigRecord, rgb: np.ndarray, result: CutResult, residual=None) -> list[tuple[str, str]]:
+def _texts(record: RigRecord, texture, result: CutResult, residual=None) -> list[tuple[str, str]]:
     """``(path, text)`` of the MaxScript and the JSON asked for (naming the residual texture, if any)."""
     options, up_axis = record.options, record.dome.up_axis
     texts = []
@@ -203,18 +204,19 @@ def _texts(record: RigRecord, rgb: np.ndarray, result: CutResult, residual=None)
             result.lights, metadata=metadata(options.maxscript), up_axis=up_axis,
             radius=DEFAULT_RADIUS if options.radius is None else options.radius, multiplier=options.multiplier)))
     if options.json_path:
-        height, width = rgb.shape[:2]
+        height, width = texture.shape
         texts.append((options.json_path, rig_json(result.lights, metadata=metadata(options.json_path),
                                                   up_axis=up_axis, texture_size=(width, height))))
     return texts
 
 
-def write_outputs(record: RigRecord, stage, rgb: np.ndarray, result: CutResult, table: SummedAreaTable, *,
+def write_outputs(record: RigRecord, stage, texture: Texture, result: CutResult, table: SummedAreaTable, *,
                   animation: dict | None, levels: dict[int, CutResult] | None = None, residual=None) -> None:
     """
     Every output of the conversion ``record``: all of them, or (on any
     failure, a :class:`BadInputError` for a failing write) none, every file
-    of an earlier run left as it was. ``levels``: the rig of each
+    of an earlier run left as it was. ``texture``: the dome's, latlong (its
+    texels read only for previews). ``levels``: the rig of each
     ``--variants`` N, in the order listed; ``residual``: the
     :class:`usdlightcut.residual_rig.ResidualRig` of ``--dome-mode residual``,
     whose texture is written with the rig.
@@ -224,8 +226,8 @@ def write_outputs(record: RigRecord, stage, rgb: np.ndarray, result: CutResult, 
     # Every content first: the temporaries exist only while they are written.
     rig = _rig_layer(record, result, options.renderer(), animation, levels or {}, output, residual)
     layers = [(wrapper, build_wrapper_layer(stage.GetRootLayer(), stage_path, output, wrapper))] if wrapper else []
-    texts = _texts(record, rgb, result, residual)
-    pictures = _previews(record, rgb, result, table) if options.preview else []
+    texts = _texts(record, texture, result, residual)
+    pictures = _previews(record, texture.rgb, result, table) if options.preview else []
     with OutputTransaction() as transaction:
         for path, picture in pictures:
             transaction.add_bytes(picture, path)

@@ -118,7 +118,7 @@ def budget_truth(rgb, plan: Plan, tolerance: float, cache, key: dict | None, pro
 # One BLAS thread for the whole search (the truth's thread and the rigs'): see core.cut.cut_environment.
 @threadpool_limits.wrap(limits=1, user_api="blas")
 def choose_n(
-    rgb: np.ndarray,
+    rgb,
     cut_at: Callable,
     plan: Plan,
     *,
@@ -142,7 +142,10 @@ def choose_n(
     one computation of the dome's truth. ``cut_at(n, regions=…,
     fit_targets=…)`` makes the rig of N regions
     (:func:`usdlightcut.core.cut.cut_environment` with the conversion's
-    options).
+    options). ``rgb``: the ``(H, W, 3)`` map, or what holds it as
+    ``.rgb`` with its ``.shape`` ``(H, W)`` (a
+    :class:`~usdlightcut.texture.DeferredTexture`), read only when the
+    choice is not in the cache.
 
     With a ``cache`` (:class:`usdlightcut.cache.ArrayCache`) and the
     ``key`` of everything the rig is made from besides this call's own
@@ -165,11 +168,7 @@ def choose_n(
     progress = progress or Progress(enabled=False)
     timings: dict[str, float] = {}
     dome = dict(scale=scale, rotation=rotation, luminance_weights=luminance_weights, up=up)
-    choice_key = None if key is None or cache is None else {
-        **key, "plan": plan.signature(), "tolerance": _rounded([tolerance]), "maxN": int(max_n), "sampler": sampler,
-        "size": list(rgb.shape), "up": _rounded(up), "effects": list(plan.effects),
-        "alpha": _rounded(plan.glossy_alpha or ()),
-        **{name: _rounded(value) for name, value in dome.items()}}
+    choice_key = None if key is None or cache is None else _choice_key(key, plan, tolerance, max_n, sampler, rgb, dome)
     found = cache.get("choice", choice_key) if choice_key is not None else None
     if found is not None:
         start = perf_counter()
@@ -177,6 +176,7 @@ def choose_n(
         result = cut_at(budget["n"])
         timings["cut and fit (the cached choice)"] = perf_counter() - start
         return result, {**budget, "cache": "choice"}, timings
+    rgb = rgb if isinstance(rgb, np.ndarray) else rgb.rgb  # the truth reads the texels
     ladder = tuple(count for count in AUTO_LADDER if count < max_n) + (int(max_n),)
     search = _Search(cut_at, table, sampler)
     (reference, truth_cache), truth_seconds, waited = _truth_beside_first_rig(
@@ -194,6 +194,14 @@ def choose_n(
     if choice_key is not None:
         cache.put("choice", choice_key, {"budget": np.frombuffer(json.dumps(budget, sort_keys=True).encode(), np.uint8)})
     return result, {**budget, "cache": {"hit": "truth", "miss": "none", "off": "none"}[truth_cache]}, timings
+
+
+def _choice_key(key: dict, plan: Plan, tolerance: float, max_n: int, sampler: str, rgb, dome: dict) -> dict:
+    """What the budget's choice is kept in the dome cache by (``rgb``: the map, or what holds it, as :func:`choose_n`)."""
+    size = list(rgb.shape) if isinstance(rgb, np.ndarray) else [*rgb.shape, 3]
+    return {**key, "plan": plan.signature(), "tolerance": _rounded([tolerance]), "maxN": int(max_n),
+            "sampler": sampler, "size": size, "up": _rounded(dome["up"]), "effects": list(plan.effects),
+            "alpha": _rounded(plan.glossy_alpha or ()), **{name: _rounded(value) for name, value in dome.items()}}
 
 
 def _truth_beside_first_rig(search, first: int, rgb, plan: Plan, tolerance: float, cache, key, progress: Progress,

@@ -70,6 +70,7 @@ from usdlightcut.texture.oiio import read_with_openimageio
 
 __all__ = [
     "Texture",
+    "DeferredTexture",
     "load_texture",
     "constant_texture",
     "CONSTANT_TEXTURE_SIZE",
@@ -127,6 +128,47 @@ class Texture:
     @property
     def shape(self) -> tuple[int, int]:
         return self.rgb.shape[0], self.rgb.shape[1]
+
+
+class DeferredTexture(Texture):
+    """
+    A :class:`Texture` whose facts are known (from an earlier decode of the
+    same bytes) and whose pixels are decoded by ``load()`` when first read:
+    a run that needs only the facts never decodes. ``load`` returns the
+    ``(H, W, 3)`` texels; its shape must be ``shape``.
+
+    >>> texture = DeferredTexture((2, 4), lambda: np.ones((2, 4, 3), np.float32), channels="R,G,B")
+    >>> texture.shape, texture.decoded, float(texture.rgb.sum()), texture.decoded
+    ((2, 4), False, 24.0, True)
+    """
+
+    def __init__(self, shape: tuple[int, int], load, **facts):
+        self._size, self._load, self._rgb = (int(shape[0]), int(shape[1])), load, None
+        super().__init__(rgb=None, **facts)
+
+    @property
+    def rgb(self) -> np.ndarray:
+        if self._rgb is None:
+            pixels = self._load()
+            if pixels.shape[:2] != self._size:
+                raise BadInputError(f"the texture decoded as {pixels.shape[1]}x{pixels.shape[0]}, not the "
+                                    f"{self._size[1]}x{self._size[0]} it was; run again")
+            self._rgb = pixels
+        return self._rgb
+
+    @rgb.setter
+    def rgb(self, value) -> None:  # the dataclass's __init__ sets it (None: not decoded yet)
+        if value is not None:
+            self._rgb = value
+
+    @property
+    def decoded(self) -> bool:
+        """Whether the pixels have been decoded."""
+        return self._rgb is not None
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self._size
 
 
 def constant_texture() -> Texture:
