@@ -11,7 +11,7 @@ or from its own room)::
     budget         how many lights, which dome mode (USD-free)
     environment, options
     outputs, conversion   every file a conversion writes; what it did
-    convert        the orchestration
+    orchestration  the conversion in order (convert())
     pipeline       provenance, check, publish, validation, diff, pyblish
     render         the Mitsuba render check
     batching       a library of stages at once (batch, Dask, OpenJD)
@@ -40,7 +40,7 @@ RANKS = {
     "budget": 4,
     **dict.fromkeys(("environment", "options", "cut_cache"), 5),
     **dict.fromkeys(("outputs", "conversion", "residual_rig"), 6),
-    "convert": 7,
+    "orchestration": 7,
     "pipeline": 8,
     "render": 9,
     "batching": 9,

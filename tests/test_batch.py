@@ -30,7 +30,7 @@ from conftest import SAMPLES, make_dome_stage, sun_sky_map, write_rgb_exr
 from usdlightcut.batching import BatchInterrupted, batch, find_stages
 from usdlightcut.batching.records import StageRecord, report_text
 from usdlightcut.cli import main
-from usdlightcut.convert import convert
+from usdlightcut.orchestration import convert
 from usdlightcut.errors import BadInputError
 
 #: The samples with small textures; product_shot is lit by softbox_studio's HDRI.

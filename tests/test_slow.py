@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 
 from usdlightcut import BadInputError, cut_environment
 from usdlightcut.cli import main
-from usdlightcut.convert import energy_table
+from usdlightcut.orchestration import energy_table
 from usdlightcut.core.rig import Region
 from usdlightcut.core.colour import BT709_LUMINANCE
 from usdlightcut.core.sampling import sample_regions

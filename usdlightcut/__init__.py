@@ -14,7 +14,7 @@ The data flow, one room each::
 with :mod:`usdlightcut.evaluation` for the error of a rig,
 :mod:`usdlightcut.budget` for how many lights, :mod:`usdlightcut.pipeline`
 for check, publish and diff, :mod:`usdlightcut.render` for the render check
-and :mod:`usdlightcut.cli` on top. :mod:`usdlightcut.convert` only
+and :mod:`usdlightcut.cli` on top. :mod:`usdlightcut.orchestration` only
 orchestrates. ``core``, ``evaluation`` and ``budget`` know nothing of USD;
 ``usd`` knows nothing of how the lights are found (see docs/architecture.md).
 
@@ -33,13 +33,7 @@ Public API
 
 import importlib
 
-from usdlightcut.budget import DEFAULT_TOLERANCE, plan_effects
-from usdlightcut.core.cut import DEFAULT_N, CutResult, cut_environment
-from usdlightcut.core.methods import METHODS
-from usdlightcut.core.rig import DistantLight
-from usdlightcut.core.sampling import SAMPLING_METHODS
 from usdlightcut.errors import BadInputError
-from usdlightcut.options import ConvertOptions
 from usdlightcut.version import __version__
 
 try:
@@ -53,16 +47,22 @@ if pxr is not None:
 
     _register_schema()
 
+    # USD's validation framework imports this package to find the validator: registered on import.
     from usdlightcut.pipeline.validation import register_validator as _register_validator
 
     _register_validator()
 
-    # Bound here, not lazily: the submodule usdlightcut.convert, once imported, would hide the function.
-    from usdlightcut.convert import Conversion, convert
-
-#: The API that needs USD, each name and its module: imported when first
-#: asked for, so a command imports what it runs and no more.
+#: Every other public name and its module: imported when first asked for, so a
+#: command imports what it runs and no more (``usdlightcut diff`` no cut, no fit).
+_USD_FREE = {
+    "DEFAULT_TOLERANCE": "usdlightcut.budget", "plan_effects": "usdlightcut.budget",
+    "DEFAULT_N": "usdlightcut.core.cut", "CutResult": "usdlightcut.core.cut",
+    "cut_environment": "usdlightcut.core.cut", "METHODS": "usdlightcut.core.methods",
+    "DistantLight": "usdlightcut.core.rig", "SAMPLING_METHODS": "usdlightcut.core.sampling",
+    "ConvertOptions": "usdlightcut.options",
+}
 _WITH_USD = {
+    "Conversion": "usdlightcut.orchestration", "convert": "usdlightcut.orchestration",
     "CheckResult": "usdlightcut.pipeline", "PublishResult": "usdlightcut.pipeline",
     "check_rig": "usdlightcut.pipeline", "evaluate_rig": "usdlightcut.pipeline", "publish": "usdlightcut.pipeline",
     "batch": "usdlightcut.batching",
@@ -70,34 +70,12 @@ _WITH_USD = {
 
 
 def __getattr__(name: str):
-    if name in _WITH_USD and pxr is not None:
-        value = globals()[name] = getattr(importlib.import_module(_WITH_USD[name]), name)
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    module = _USD_FREE.get(name) or (_WITH_USD.get(name) if pxr is not None else None)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = globals()[name] = getattr(importlib.import_module(module), name)
+    return value
 
 
 def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_WITH_USD))
-
-
-__all__ = [
-    "BadInputError",
-    "CheckResult",
-    "PublishResult",
-    "check_rig",
-    "evaluate_rig",
-    "publish",
-    "Conversion",
-    "ConvertOptions",
-    "CutResult",
-    "DEFAULT_N",
-    "DEFAULT_TOLERANCE",
-    "plan_effects",
-    "DistantLight",
-    "METHODS",
-    "SAMPLING_METHODS",
-    "__version__",
-    "convert",
-    "cut_environment",
-    "batch",
-]
+    return sorted(set(globals()) | set(_USD_FREE) | (set(_WITH_USD) if pxr is not None else set()))

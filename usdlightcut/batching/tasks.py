@@ -29,7 +29,7 @@ import traceback
 from dataclasses import dataclass, field
 from time import perf_counter
 
-from usdlightcut.convert import convert
+from usdlightcut.orchestration import convert
 from usdlightcut.errors import BadInputError
 from usdlightcut.paths import default_output_path
 from usdlightcut.pipeline.check import CHECK_PARAMETERS, check_rig

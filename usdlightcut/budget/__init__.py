@@ -48,17 +48,28 @@ computed once.
 This module knows nothing of USD.
 """
 
-from usdlightcut.budget.plan import HYBRID_ROUGHNESS, Plan, plan_effects
-from usdlightcut.budget.search import (
-    AUTO_LADDER,
-    DEFAULT_MAX_N,
-    MAX_AUTO_N,
-    Step,
-    choose_n,
-    effect_errors,
-    smallest_n,
-)
-from usdlightcut.budget.tolerance import DEFAULT_TOLERANCE, normalised_tolerance, parse_tolerance
+import importlib
+
+#: Each public name and its module here: imported when first asked for, so that
+#: what needs only the tolerance's parser (the command line) imports no search.
+_PUBLIC = {
+    "HYBRID_ROUGHNESS": "plan", "Plan": "plan", "plan_effects": "plan",
+    "AUTO_LADDER": "search", "DEFAULT_MAX_N": "search", "MAX_AUTO_N": "search", "Step": "search",
+    "choose_n": "search", "effect_errors": "search", "smallest_n": "search",
+    "DEFAULT_TOLERANCE": "tolerance", "normalised_tolerance": "tolerance", "parse_tolerance": "tolerance",
+}
+
+
+def __getattr__(name: str):
+    if name in _PUBLIC:
+        value = globals()[name] = getattr(importlib.import_module(f"{__name__}.{_PUBLIC[name]}"), name)
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_PUBLIC))
+
 
 __all__ = [
     "AUTO_LADDER",

@@ -5,7 +5,7 @@
 The arguments become one :class:`usdlightcut.options.ConvertOptions` (every
 field has the argument of its name, ``--wrapper`` folded into ``sublayer``,
 ``--no-cache`` setting ``cache``),
-then :func:`usdlightcut.convert.convert` runs and, with ``--report``, the
+then :func:`usdlightcut.convert` runs and, with ``--report``, the
 evaluator measures what it wrote.
 """
 
@@ -31,7 +31,7 @@ from usdlightcut.cli.arguments import (
 )
 from usdlightcut.cli.formatting import conversion_summary, conversion_warnings, evaluation_summary, json_text
 from usdlightcut.cli.running import Command, print_out
-from usdlightcut.convert import Conversion, convert
+from usdlightcut.orchestration import Conversion, convert
 from usdlightcut.core.cut import DEFAULT_N
 from usdlightcut.core.effects import DOME_MODES
 from usdlightcut.core.methods import DEFAULT_METHOD, METHODS

@@ -3,7 +3,7 @@ What the commands print: reports as text lines or as JSON
 =========================================================
 
 Every function takes a report (the dictionaries of
-:meth:`usdlightcut.convert.Conversion.report`, :func:`usdlightcut.pipeline.evaluate_rig`
+:meth:`usdlightcut.Conversion.report`, :func:`usdlightcut.pipeline.evaluate_rig`
 and :func:`usdlightcut.render.render_check`, or a check's result) and returns text; none
 prints.
 

@@ -49,6 +49,7 @@ _PUBLIC = {
     "read_provenance": "provenance",
     "PublishResult": "publishing", "publish": "publishing",
     "VALIDATOR_NAME": "validation", "register_validator": "validation",
+    "stage_rig_errors": "stale_rigs",
 }
 
 
@@ -73,6 +74,7 @@ __all__ = [
     "publish",
     "read_provenance",
     "register_validator",
+    "stage_rig_errors",
     "EXIT_STALE",
     "VALIDATOR_NAME",
 ]

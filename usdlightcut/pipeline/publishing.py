@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 
 from usdlightcut.budget import DEFAULT_MAX_N
-from usdlightcut.convert import convert
+from usdlightcut.orchestration import convert
 from usdlightcut.core.cut import ANGLE_RULE
 from usdlightcut.core.methods import DEFAULT_METHOD
 from usdlightcut.core.profiles import DEFAULT_PROFILE
