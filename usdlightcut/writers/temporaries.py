@@ -37,9 +37,9 @@ from __future__ import annotations
 
 import hashlib
 import os
+import platform
 import re
 import secrets
-import socket
 import threading
 import time
 
@@ -56,7 +56,8 @@ STALE_AGE = 3600.0
 DEFAULT_NAME_MAX = 255
 
 #: 8 hex digits of this host's name: whose pids a temporary's pid is.
-HOST_TAG = hashlib.sha1(socket.gethostname().encode("utf-8", "surrogateescape")).hexdigest()[:8]
+#: (platform.node(): the host name as socket.gethostname() gives it, without importing the socket module.)
+HOST_TAG = hashlib.sha1(platform.node().encode("utf-8", "surrogateescape")).hexdigest()[:8]
 
 _TEMPORARY = re.compile(
     r"\.(?s:.*)\.usdlightcut-(?P<pid>[0-9]+)-(?P<host>[0-9a-f]{8})-(?P<random>[0-9a-f]{8})\.tmp(\.[^./]*)?"
