@@ -147,3 +147,18 @@ def test_deferred_pixels_of_another_size_are_refused():
     assert texture.shape == (4, 8) and not texture.decoded
     with pytest.raises(BadInputError, match="decoded as 6x4, not the 8x4"):
         texture.rgb
+
+
+def test_report_measures_against_the_texture_the_conversion_read(tmp_path, cache, counted_decodes, capsys):
+    from usdlightcut.cli import main
+    from usdlightcut.pipeline import evaluate_rig
+
+    stage = sky_stage(tmp_path)
+    assert main([stage, "-n", "8", "-o", str(tmp_path / "rig.usda"), "--report", "--json", "--no-cache"]) == 0
+    assert len(counted_decodes) == 1  # the conversion's decode, measured against as well
+    import json
+
+    reported = json.loads(capsys.readouterr().out)["evaluation"]
+    measured = evaluate_rig(stage, str(tmp_path / "rig.usda"), effects=("diffuse",))
+    assert len(counted_decodes) == 2
+    assert reported["diffuse"] == measured["diffuse"] and reported["energy"] == measured["energy"]

@@ -36,10 +36,11 @@ from usdlightcut.core.projection.resample import detect_layout, to_latlong
 from usdlightcut.errors import BadInputError, require_file
 from usdlightcut.progress import Progress
 from usdlightcut.texture import DeferredTexture, Texture, constant_texture, load_texture
+from usdlightcut.texture.hygiene import BAD_KINDS
 from usdlightcut.usd.stage import read_texture_bytes
 from usdlightcut.version import code_digest
 
-__all__ = ["Environment", "load_environment", "texture_hash"]
+__all__ = ["Environment", "load_environment", "texture_hash", "bad_texel_warning"]
 
 #: Bytes of a texture file read at a time to hash it.
 HASH_CHUNK = 1 << 20
@@ -180,6 +181,15 @@ def _texture_and_hash(dome, bad_texels: str, layer: str | None) -> tuple[Texture
     if failure is not None:
         raise failure
     return texture, hashed["digest"]
+
+
+def bad_texel_warning(counts: dict, policy: str) -> list[str]:
+    """What became of the texture's NaN, infinite and negative texels, in words, if it had any."""
+    if not counts.get("any"):
+        return []
+    kinds = ", ".join(f"{counts[kind]} {kind}" for kind in BAD_KINDS if counts.get(kind))
+    rule = "set to 0" if policy == "zero" else "clamped (+inf to the largest finite value, the rest to 0)"
+    return [f"{counts['any']} bad texel(s) ({kinds}) {rule}; see --bad-texels"]
 
 
 def _layout(dome, texture) -> tuple[str, str]:

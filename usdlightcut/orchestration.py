@@ -14,7 +14,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from time import perf_counter
 
-import numpy as np
 from pxr import Tf
 from threadpoolctl import threadpool_limits
 
@@ -27,13 +26,12 @@ from usdlightcut.core.geometry import world_up
 from usdlightcut.core.methods import method_named
 from usdlightcut.conversion import Conversion
 from usdlightcut.core.sampling import SummedAreaTable
-from usdlightcut.environment import Environment, load_environment
+from usdlightcut.environment import Environment, bad_texel_warning, load_environment
 from usdlightcut.errors import BadInputError
 from usdlightcut.options import ConvertOptions
-from usdlightcut.outputs import RigRecord, check_outputs, write_outputs
+from usdlightcut.outputs import RigRecord, check_outputs, checked_light_range, write_outputs
 from usdlightcut.progress import Progress
 from usdlightcut.residual_rig import consider_residual, considered, residual_rig
-from usdlightcut.texture.hygiene import BAD_KINDS
 from usdlightcut.version import code_digest
 from usdlightcut.usd.layer import rig_scope_path, source_stage_metadata
 from usdlightcut.usd.scene import SceneEffects, analyse_scene
@@ -42,9 +40,6 @@ from usdlightcut.usd.stage import local_active_opinion, local_opinions, open_sta
 from usdlightcut.writers.preview import require_pillow
 
 __all__ = ["convert", "Conversion"]
-
-#: Largest value a UsdLux ``float`` input holds.
-FLOAT32_MAX = float(np.finfo(np.float32).max)
 
 #: The dome inputs each dome mode overrides in the rig layer.
 OVERRIDDEN = {"replace": ("inputs:diffuse", "inputs:specular"), "hybrid": ("inputs:diffuse",)}
@@ -115,7 +110,7 @@ def _environment(dome: DomeSource, options: ConvertOptions, warnings: list[str],
     environment = load_environment(dome, bad_texels=options.bad_texels, colorspace=options.colorspace,
                                    layer=options.layer, progress=progress, cache=cache)
     timings.update(environment.timings)
-    warnings.extend(_bad_texel_warning(environment.texture.bad_texels, options.bad_texels))
+    warnings.extend(bad_texel_warning(environment.texture.bad_texels, options.bad_texels))
 
     # The table's making checks the map (energy_table); a cut read from the cache was made from this
     # very map (its key holds the texture's bytes and the repair rule), checked then: no second pass.
@@ -152,15 +147,6 @@ def _cut_maker(dome: DomeSource, environment: Environment, options: ConvertOptio
     cached = cached_cuts(cut, cache, _cache_key(dome, environment, options), scale=dome.radiance_scale,
                          rotation=dome.rotation, luminance_weights=weights, size=(*environment.texture.shape, 3))
     return lambda n, **hints: in_texture_texels(cached(n, **hints), environment.cut_factor)
-
-
-def _bad_texel_warning(counts: dict, policy: str) -> list[str]:
-    """What became of the texture's NaN, infinite and negative texels, in words, if it had any."""
-    if not counts.get("any"):
-        return []
-    kinds = ", ".join(f"{counts[kind]} {kind}" for kind in BAD_KINDS if counts.get(kind))
-    rule = "set to 0" if policy == "zero" else "clamped (+inf to the largest finite value, the rest to 0)"
-    return [f"{counts['any']} bad texel(s) ({kinds}) {rule}; see --bad-texels"]
 
 
 def _levels(options: ConvertOptions, n: int, result: CutResult, budget: dict | None, cut_at, warnings: list[str],
@@ -212,24 +198,6 @@ def _missed_tolerance(budget: dict, plan: Plan, cap: int | None = None) -> str:
             f"N={budget['n']}, has {worst}; {hint}")
 
 
-def _checked_light(result: CutResult, dome: DomeSource) -> None:
-    """Refuse lights beyond or below what a float ``inputs:intensity`` holds."""
-    brightest = max((light.intensity for light in result.lights), default=0.0)
-    if brightest > FLOAT32_MAX:
-        raise BadInputError(
-            f"{dome.path}: a light would need intensity {brightest:.3g}, beyond a float "
-            "inputs:intensity; lower the dome's intensity or exposure"
-        )
-    # Underflow, the mirror case: a channel whose E⊥ a float intensity·colour can no longer carry is lost light.
-    for light in result.lights:
-        carried = np.float32(light.intensity) * np.asarray(light.color, np.float32)
-        if np.any((light.illuminance > 0) & ~(carried > 0)):
-            raise BadInputError(
-                f"{dome.path}: a light would need intensity {light.intensity:.3g}, below a float "
-                "inputs:intensity (its light would be lost); raise the dome's intensity or exposure"
-            )
-
-
 def _budget_record(options: ConvertOptions, budget: dict | None, plan: Plan, dome_mode_rule: str) -> dict:
     """How N and the dome mode were chosen, as the rig records it (``check`` compares it)."""
     record = {"nRule": "fixed" if budget is None else "auto", "domeModeRule": dome_mode_rule}
@@ -248,7 +216,7 @@ def _budget_record(options: ConvertOptions, budget: dict | None, plan: Plan, dom
 # these small products down.
 @threadpool_limits.wrap(limits=1, user_api="blas")
 def convert(stage_path: str, options: ConvertOptions | None = None, *, progress: Progress | None = None,
-            **keywords) -> Conversion:
+            keep: dict | None = None, **keywords) -> Conversion:
     """
     Convert the dome light of ``stage_path`` into a DistantLight rig layer;
     what was done is returned as a :class:`Conversion`.
@@ -262,6 +230,9 @@ def convert(stage_path: str, options: ConvertOptions | None = None, *, progress:
         ``keywords`` (``n=64, output="rig.usda"``), which override it.
     progress
         Where long steps report (silent by default).
+    keep
+        A dict that gets the dome's texture as read (``"environment"``),
+        for a caller that measures the rig next (``--report``).
 
     Raises
     ------
@@ -287,6 +258,8 @@ def convert(stage_path: str, options: ConvertOptions | None = None, *, progress:
 
     cache = open_cache(options.cache)
     environment, table = _environment(dome, options, warnings, timings, progress, cache)
+    if keep is not None:
+        keep["environment"] = environment
     weights = environment.color_space[1]
     cut_at = _cut_maker(dome, environment, options, table, cache)
     result, budget, residual, plan, options = _rig(stage_path, options, read, environment, table, cut_at,
@@ -300,7 +273,7 @@ def convert(stage_path: str, options: ConvertOptions | None = None, *, progress:
     n, result, levels = _levels(options, n, result, budget, cut_at, warnings, timings, progress)
     timings.update({step: seconds for step, seconds in environment.timings.items() if step not in timings})
     for cut in (result, *levels.values()):
-        _checked_light(cut, dome)
+        checked_light_range(cut, dome)
 
     start = perf_counter()
     with progress.step("writing"):
@@ -313,11 +286,19 @@ def convert(stage_path: str, options: ConvertOptions | None = None, *, progress:
                       residual=residual)
     timings["write"] = perf_counter() - start
     progress.done()
+    return _conversion(stage_path, options, read, environment, n, result, plan, budget, residual, outputs,
+                       timings, warnings)
+
+
+def _conversion(stage_path: str, options: ConvertOptions, read: _Scene, environment: Environment, n: int,
+                result: CutResult, plan: Plan, budget: dict | None, residual, outputs: list, timings: dict,
+                warnings: list[str]) -> Conversion:
+    """What :func:`convert` did, as it returns it."""
     texture, output, wrapper = environment.texture, options.output_path(stage_path), options.wrapper_path(stage_path)
     height, width = texture.shape
     return Conversion(
-        stage_path=stage_path, dome_path=dome.path, texture_asset=dome.texture_asset, texture_size=(width, height),
-        cut_size=(width // environment.cut_factor, height // environment.cut_factor),
+        stage_path=stage_path, dome_path=read.dome.path, texture_asset=read.dome.texture_asset,
+        texture_size=(width, height), cut_size=(width // environment.cut_factor, height // environment.cut_factor),
         layout=environment.layout, layout_reason=environment.layout_reason, texture_channels=texture.channels,
         texture_layer=texture.layer,
         bad_texels=texture.bad_texels, bad_texel_policy=options.bad_texels, n=n, method=options.method,

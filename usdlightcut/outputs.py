@@ -41,7 +41,10 @@ from usdlightcut.writers.maxscript import DEFAULT_RADIUS
 from usdlightcut.writers.preview import DEFAULT_WIDTH, preview_image, preview_png
 from usdlightcut.writers.residual import residual_exr
 
-__all__ = ["RigRecord", "check_outputs", "write_outputs"]
+__all__ = ["RigRecord", "check_outputs", "checked_light_range", "write_outputs"]
+
+#: Largest value a UsdLux ``float`` input holds.
+FLOAT32_MAX = float(np.finfo(np.float32).max)
 
 
 def check_outputs(stage_path: str, planned: list[tuple[str, str]], *, force: bool) -> list[tuple[str, str]]:
@@ -208,6 +211,24 @@ def _texts(record: RigRecord, texture, result: CutResult, residual=None) -> list
         texts.append((options.json_path, rig_json(result.lights, metadata=metadata(options.json_path),
                                                   up_axis=up_axis, texture_size=(width, height))))
     return texts
+
+
+def checked_light_range(result: CutResult, dome: DomeSource) -> None:
+    """Refuse lights beyond or below what a float ``inputs:intensity`` holds."""
+    brightest = max((light.intensity for light in result.lights), default=0.0)
+    if brightest > FLOAT32_MAX:
+        raise BadInputError(
+            f"{dome.path}: a light would need intensity {brightest:.3g}, beyond a float "
+            "inputs:intensity; lower the dome's intensity or exposure"
+        )
+    # Underflow, the mirror case: a channel whose E⊥ a float intensity·colour can no longer carry is lost light.
+    for light in result.lights:
+        carried = np.float32(light.intensity) * np.asarray(light.color, np.float32)
+        if np.any((light.illuminance > 0) & ~(carried > 0)):
+            raise BadInputError(
+                f"{dome.path}: a light would need intensity {light.intensity:.3g}, below a float "
+                "inputs:intensity (its light would be lost); raise the dome's intensity or exposure"
+            )
 
 
 def write_outputs(record: RigRecord, stage, texture: Texture, result: CutResult, table: SummedAreaTable, *,

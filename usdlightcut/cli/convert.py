@@ -162,12 +162,14 @@ def conversion_options(arguments: argparse.Namespace) -> ConvertOptions:
 def _convert(arguments: argparse.Namespace) -> int:
     options = conversion_options(arguments)
     progress = Progress(enabled=False if arguments.quiet or arguments.json else None)
-    conversion = convert(arguments.stage, options, progress=progress)
-    report = conversion.report()
     evaluated = arguments.report or arguments.report_effects is not None
+    kept = {} if evaluated else None  # the texture read, measured against next rather than read again
+    conversion = convert(arguments.stage, options, progress=progress, keep=kept)
+    report = conversion.report()
     if evaluated:
         start = perf_counter()
-        report["evaluation"] = _evaluation(arguments.stage, conversion, options, arguments.report_effects)
+        report["evaluation"] = _evaluation(arguments.stage, conversion, options, arguments.report_effects,
+                                           kept.get("environment"))
         report["timings"]["evaluation"] = round(perf_counter() - start, 6)
     if not arguments.quiet:
         for warning in conversion_warnings(report):
@@ -183,7 +185,8 @@ def _convert(arguments: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _evaluation(stage: str, conversion: Conversion, options: ConvertOptions, effects: tuple[str, ...] | None) -> dict:
+def _evaluation(stage: str, conversion: Conversion, options: ConvertOptions, effects: tuple[str, ...] | None,
+                environment) -> dict:
     """The evaluator's report on the rig just written: of ``effects``, else of those the scene uses."""
     plan = conversion.plan
     return evaluate_rig(
@@ -191,7 +194,7 @@ def _evaluation(stage: str, conversion: Conversion, options: ConvertOptions, eff
         effects=effects or plan.effects, glossy_alpha=None if effects else (plan.glossy_alpha or None),
         # the dome read as the conversion read it
         profile=options.profile, bad_texels=options.bad_texels, colorspace=options.colorspace, time=options.time,
-        layer=options.layer,
+        layer=options.layer, environment=environment,
     )
 
 

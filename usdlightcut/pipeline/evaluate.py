@@ -16,7 +16,7 @@ import numpy as np
 from usdlightcut.budget.residual import difference_lights
 from usdlightcut.core.effects import EFFECTS
 from usdlightcut.core.geometry import world_up
-from usdlightcut.environment import load_environment
+from usdlightcut.environment import load_environment, texture_hash
 from usdlightcut.errors import BadInputError
 from usdlightcut.evaluation import GLOSSY_ROUGHNESS, DomeReference
 from usdlightcut.pipeline.compose import compose_rig
@@ -72,6 +72,7 @@ def evaluate_rig(
     time: float | None = None,
     glossy_alpha=None,
     profile: str = "usd",
+    environment=None,
 ) -> dict:
     """
     Errors of the rig layer ``rig_path`` (any rig: ours or not) against the
@@ -84,6 +85,11 @@ def evaluate_rig(
     glossy effect (default :data:`usdlightcut.evaluation.GLOSSY_ROUGHNESS`).
     ``profile``: read the rig, and the dome, as that renderer does
     (:mod:`usdlightcut.core.profiles`; default the UsdLux spec).
+    ``environment``: the source dome's texture as
+    :func:`usdlightcut.environment.load_environment` read it with these
+    ``bad_texels``, ``colorspace`` and ``layer`` (the conversion's, for
+    ``--report``): used, not read again, when its bytes are the source's
+    (their hash).
 
     Raises
     ------
@@ -97,7 +103,8 @@ def evaluate_rig(
         raise BadInputError(f"unknown effect {unknown[0]!r}; choose from {', '.join(EFFECTS)}")
     rig = compose_rig(stage_path, rig_path, dome=dome, time=time, profile=profile)
     source = rig.source
-    environment = load_environment(source, bad_texels=bad_texels, colorspace=colorspace, layer=layer)
+    if environment is None or environment.digest != texture_hash(source):
+        environment = load_environment(source, bad_texels=bad_texels, colorspace=colorspace, layer=layer)
     if not (np.any(environment.texture.rgb > 0) and np.any(np.asarray(rig.dome_scale) > 0)):
         raise BadInputError(f"{source.path} gives no light: there is nothing to measure a rig against")
     reference = DomeReference(
