@@ -71,32 +71,36 @@ def _scaled(light: DistantLight, factor: float) -> DistantLight:
     return DistantLight(light.direction, light.illuminance * factor, light.angle, light.region, 0.0)
 
 
-#: The UsdLux inputs a DistantLight is read by, each with the fallback where it resolves to none
-#: (blocked); read by name on the prim (the schema's getters cost as much again per light).
-_INPUTS = {
-    "intensity": ("inputs:intensity", 1.0), "exposure": ("inputs:exposure", 0.0),
-    "color": ("inputs:color", (1.0, 1.0, 1.0)), "enableColorTemperature": ("inputs:enableColorTemperature", False),
-    "colorTemperature": ("inputs:colorTemperature", 6500.0), "normalize": ("inputs:normalize", False),
-    "angle": ("inputs:angle", 0.53), "diffuse": ("inputs:diffuse", 1.0), "specular": ("inputs:specular", 1.0),
-}
+#: The UsdLux inputs every DistantLight is read by, each with the value it takes where it
+#: resolves to none (blocked), in the order :func:`_inputs` gives them.
+_INPUTS = (("inputs:angle", 0.53), ("inputs:intensity", 1.0), ("inputs:exposure", 0.0),
+           ("inputs:color", (1.0, 1.0, 1.0)), ("inputs:enableColorTemperature", False),
+           ("inputs:normalize", False), ("inputs:diffuse", 1.0), ("inputs:specular", 1.0))
 
 
-def _input(prim: Usd.Prim, name: str, time: Usd.TimeCode):
-    attribute, fallback = _INPUTS[name]
-    return value_at(prim.GetAttribute(attribute), time, fallback)
+def _inputs(prim: Usd.Prim, time: Usd.TimeCode, inputs=_INPUTS) -> list:
+    """The values of ``inputs`` at ``time``, read by name on the prim (the schema's getters cost as much again)."""
+    attribute = prim.GetAttribute
+    values = []
+    for name, fallback in inputs:
+        value = attribute(name).Get(time)
+        values.append(fallback if value is None else value)
+    return values
 
 
-def _illuminance(prim: Usd.Prim, angle: float, time: Usd.TimeCode) -> list[float]:
-    """E⊥ (RGB) of a DistantLight of cone ``angle`` by the UsdLux specification."""
-    value = float(_input(prim, "intensity", time)) * 2.0 ** float(_input(prim, "exposure", time))
-    color = _input(prim, "color", time)  # indexed: iterating a Gf vector costs ten times as much
+def _illuminance(prim: Usd.Prim, angle: float, time: Usd.TimeCode, inputs: list) -> list[float]:
+    """E⊥ (RGB) of a DistantLight of cone ``angle`` by the UsdLux specification, from its :func:`_inputs`."""
+    _, intensity, exposure, color, temperature_on, normalize = inputs[:6]
+    value = float(intensity) * 2.0 ** float(exposure)
+    # Indexed: iterating a Gf vector costs ten times as much.
     rgb = [value * float(color[0]), value * float(color[1]), value * float(color[2])]
-    if _input(prim, "enableColorTemperature", time):
-        kelvin = float(_input(prim, "colorTemperature", time))
+    if temperature_on:
+        (kelvin,) = _inputs(prim, time, (("inputs:colorTemperature", 6500.0),))
+        kelvin = float(kelvin)
         if not math.isfinite(kelvin):  # usd-core's blackbody crashes the process on NaN
             raise BadInputError(f"{prim.GetPath()}: inputs:colorTemperature is {kelvin}; it must be finite")
         rgb = [channel * float(factor) for channel, factor in zip(rgb, blackbody_rgb(kelvin))]
-    if angle > 0 and not _input(prim, "normalize", time):
+    if angle > 0 and not normalize:
         # Not normalized: intensity is the disc's radiance L, and E⊥ = L · π·sin²(angle/2),
         # the disc's projected solid angle.
         square = math.sin(math.radians(min(angle, 180.0)) / 2.0) ** 2
@@ -105,8 +109,9 @@ def _illuminance(prim: Usd.Prim, angle: float, time: Usd.TimeCode) -> list[float
 
 
 def _read_one(prim: Usd.Prim, time: Usd.TimeCode, profile, transforms: UsdGeom.XformCache) -> ReadLight:
-    angle = float(_input(prim, "angle", time))
-    rgb = _illuminance(prim, angle, time)
+    inputs = _inputs(prim, time)
+    angle = float(inputs[0])
+    rgb = _illuminance(prim, angle, time, inputs)
     z = transforms.GetLocalToWorldTransform(prim).TransformDir(Gf.Vec3d(0.0, 0.0, 1.0))
     length = z.GetLength()
     # Checked on the three floats themselves: numpy on a 3-vector costs more than the reading (usdlightcut diff).
@@ -121,8 +126,8 @@ def _read_one(prim: Usd.Prim, time: Usd.TimeCode, profile, transforms: UsdGeom.X
     return ReadLight(
         path=str(prim.GetPath()),
         light=DistantLight(np.array((z[0], z[1], z[2])) / length, rgb, angle, _WHOLE_MAP, 0.0),
-        diffuse=float(_input(prim, "diffuse", time)),
-        specular=float(_input(prim, "specular", time)),
+        diffuse=float(inputs[6]),
+        specular=float(inputs[7]),
     )
 
 
