@@ -4,7 +4,7 @@ The layout promises: one room per job, imports only downward.
 The rooms, bottom to top (a module imports only from rooms below its own,
 or from its own room)::
 
-    base           errors, version, diagnostics, progress, paths, markers, cache
+    base           errors, version, diagnostics, progress, paths, markers, cache, lazy
     core           USD-free: projection, sampling, lights, fit, rig data, colour
     texture, usd, writers
     evaluation     the error of a rig (USD-free)
@@ -33,7 +33,7 @@ from conftest import REPO
 PACKAGE = os.path.join(REPO, "usdlightcut")
 
 RANKS = {
-    **dict.fromkeys(("errors", "version", "diagnostics", "progress", "paths", "markers", "cache"), 0),
+    **dict.fromkeys(("errors", "version", "diagnostics", "progress", "paths", "markers", "cache", "lazy"), 0),
     "core": 1,
     **dict.fromkeys(("texture", "usd", "writers"), 2),
     "evaluation": 3,

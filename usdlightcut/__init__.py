@@ -31,9 +31,8 @@ Public API
 -   :class:`BadInputError`: every input problem, as one line.
 """
 
-import importlib
-
 from usdlightcut.errors import BadInputError
+from usdlightcut.lazy import lazy_attributes
 from usdlightcut.version import __version__
 
 try:
@@ -55,27 +54,18 @@ if pxr is not None:
 #: Every other public name and its module: imported when first asked for, so a
 #: command imports what it runs and no more (``usdlightcut diff`` no cut, no fit).
 _USD_FREE = {
-    "DEFAULT_TOLERANCE": "usdlightcut.budget", "plan_effects": "usdlightcut.budget",
-    "DEFAULT_N": "usdlightcut.core.cut", "CutResult": "usdlightcut.core.cut",
-    "cut_environment": "usdlightcut.core.cut", "METHODS": "usdlightcut.core.methods",
-    "DistantLight": "usdlightcut.core.rig", "SAMPLING_METHODS": "usdlightcut.core.sampling",
-    "ConvertOptions": "usdlightcut.options",
+    "DEFAULT_TOLERANCE": ".budget", "plan_effects": ".budget",
+    "DEFAULT_N": ".core.cut", "CutResult": ".core.cut", "cut_environment": ".core.cut",
+    "METHODS": ".core.methods", "DistantLight": ".core.rig", "SAMPLING_METHODS": ".core.sampling",
+    "ConvertOptions": ".options",
 }
 _WITH_USD = {
-    "Conversion": "usdlightcut.orchestration", "convert": "usdlightcut.orchestration",
-    "CheckResult": "usdlightcut.pipeline", "PublishResult": "usdlightcut.pipeline",
-    "check_rig": "usdlightcut.pipeline", "evaluate_rig": "usdlightcut.pipeline", "publish": "usdlightcut.pipeline",
-    "batch": "usdlightcut.batching",
+    "Conversion": ".orchestration", "convert": ".orchestration",
+    "CheckResult": ".pipeline", "PublishResult": ".pipeline",
+    "check_rig": ".pipeline", "evaluate_rig": ".pipeline", "publish": ".pipeline",
+    "batch": ".batching",
 }
 
+__all__ = ["BadInputError", "__version__", *_USD_FREE, *(_WITH_USD if pxr is not None else ())]
 
-def __getattr__(name: str):
-    module = _USD_FREE.get(name) or (_WITH_USD.get(name) if pxr is not None else None)
-    if module is None:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = globals()[name] = getattr(importlib.import_module(module), name)
-    return value
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_USD_FREE) | (set(_WITH_USD) if pxr is not None else set()))
+__getattr__, __dir__ = lazy_attributes(__name__, {**_USD_FREE, **(_WITH_USD if pxr is not None else {})})

@@ -117,15 +117,20 @@ def _load_dome_texture(dome, bad_texels: str, layer: str | None) -> Texture:
                         layer=layer)
 
 
-def _texture_state(dome):
-    """What tells a texture file changed: size, modification time, inode."""
+def _file_status(dome) -> os.stat_result | None:
+    """``os.stat`` of a plain texture file (not a package's, not a constant dome), or None."""
     if not dome.texture_asset or _in_package(dome):
         return None
     try:
-        status = os.stat(dome.texture_path)
+        return os.stat(dome.texture_path)
     except OSError:
         return None
-    return status.st_size, status.st_mtime_ns, status.st_ino
+
+
+def _texture_state(dome):
+    """What tells a texture file changed: size, modification time, inode."""
+    status = _file_status(dome)
+    return None if status is None else (status.st_size, status.st_mtime_ns, status.st_ino)
 
 
 def texture_hash(dome) -> str:
@@ -252,12 +257,9 @@ def load_environment(dome, *, bad_texels: str = "zero", colorspace: str | None =
 
 
 def _file_state(dome) -> dict | None:
-    """The state of a plain texture file (not a package's, not a constant dome) as a cache key, or None."""
-    if not dome.texture_asset or _in_package(dome):
-        return None
-    try:
-        status = os.stat(dome.texture_path)
-    except OSError:
+    """The state of a plain texture file as a cache key (:func:`_file_status`), or None."""
+    status = _file_status(dome)
+    if status is None:
         return None
     return {"path": os.path.abspath(dome.texture_path), "size": status.st_size, "modified": status.st_mtime_ns,
             "changed": status.st_ctime_ns, "inode": status.st_ino}

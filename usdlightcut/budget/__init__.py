@@ -48,28 +48,16 @@ computed once.
 This module knows nothing of USD.
 """
 
-import importlib
+from usdlightcut.lazy import lazy_attributes
 
 #: Each public name and its module here: imported when first asked for, so that
 #: what needs only the tolerance's parser (the command line) imports no search.
-_PUBLIC = {
-    "HYBRID_ROUGHNESS": "plan", "Plan": "plan", "plan_effects": "plan",
-    "AUTO_LADDER": "search", "DEFAULT_MAX_N": "search", "MAX_AUTO_N": "search", "Step": "search",
-    "choose_n": "search", "effect_errors": "search", "smallest_n": "search",
-    "DEFAULT_TOLERANCE": "tolerance", "normalised_tolerance": "tolerance", "parse_tolerance": "tolerance",
-}
-
-
-def __getattr__(name: str):
-    if name in _PUBLIC:
-        value = globals()[name] = getattr(importlib.import_module(f"{__name__}.{_PUBLIC[name]}"), name)
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_PUBLIC))
-
+__getattr__, __dir__ = lazy_attributes(__name__, {
+    "HYBRID_ROUGHNESS": ".plan", "Plan": ".plan", "plan_effects": ".plan",
+    "AUTO_LADDER": ".search", "DEFAULT_MAX_N": ".search", "MAX_AUTO_N": ".search", "Step": ".search",
+    "choose_n": ".search", "effect_errors": ".search", "smallest_n": ".search",
+    "DEFAULT_TOLERANCE": ".tolerance", "normalised_tolerance": ".tolerance", "parse_tolerance": ".tolerance",
+})
 
 __all__ = [
     "AUTO_LADDER",

@@ -35,34 +35,21 @@ for keeps the rig's), and the tool version: a rig made by another
 not change output).
 """
 
-import importlib
-
 from usdlightcut.errors import EXIT_STALE
+from usdlightcut.lazy import lazy_attributes
 
 #: Each public name and its module here: imported when first asked for, so
 #: that ``import usdlightcut`` (which registers the validator) and a
 #: conversion do not import check, publish, compose and evaluate.
-_PUBLIC = {
-    "CheckResult": "check", "check_rig": "check",
-    "ComposedRig": "compose", "compose_rig": "compose",
-    "evaluate_rig": "evaluate",
-    "read_provenance": "provenance",
-    "PublishResult": "publishing", "publish": "publishing",
-    "VALIDATOR_NAME": "validation", "register_validator": "validation",
-    "stage_rig_errors": "stale_rigs",
-}
-
-
-def __getattr__(name: str):
-    if name in _PUBLIC:
-        value = globals()[name] = getattr(importlib.import_module(f"{__name__}.{_PUBLIC[name]}"), name)
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_PUBLIC))
-
+__getattr__, __dir__ = lazy_attributes(__name__, {
+    "CheckResult": ".check", "check_rig": ".check",
+    "ComposedRig": ".compose", "compose_rig": ".compose",
+    "evaluate_rig": ".evaluate",
+    "read_provenance": ".provenance",
+    "PublishResult": ".publishing", "publish": ".publishing",
+    "VALIDATOR_NAME": ".validation", "register_validator": ".validation",
+    "stage_rig_errors": ".stale_rigs",
+})
 
 __all__ = [
     "CheckResult",
