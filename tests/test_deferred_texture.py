@@ -10,6 +10,7 @@ import glob
 import os
 
 import numpy as np
+import OpenEXR
 import pytest
 
 from conftest import make_dome_stage, sun_sky_map, write_rgb_exr
@@ -162,3 +163,32 @@ def test_report_measures_against_the_texture_the_conversion_read(tmp_path, cache
     measured = evaluate_rig(stage, str(tmp_path / "rig.usda"), effects=("diffuse",))
     assert len(counted_decodes) == 2
     assert reported["diffuse"] == measured["diffuse"] and reported["energy"] == measured["energy"]
+
+
+def test_bytes_changed_before_the_deferred_decode_are_refused(tmp_path, cache, monkeypatch):
+    # The file rewritten in place after the warm run hashed it, its size and modification time put back:
+    # the deferred decode (a cut the cache lacks) must not take these pixels for the bytes remembered.
+    raw = {"header_extra": {"compression": OpenEXR.NO_COMPRESSION}}  # the same size for other pixels
+    texture, other = str(tmp_path / "sky.exr"), str(tmp_path / "other.exr")
+    write_rgb_exr(texture, sun_sky_map(64, 128)[0], **raw)
+    write_rgb_exr(other, sun_sky_map(64, 128, sun=(-0.5, 0.4, 0.3))[0], **raw)
+    assert os.path.getsize(other) == os.path.getsize(texture)
+    stage = make_dome_stage(tmp_path, "./sky.exr")
+    convert(stage, n=8, output=str(tmp_path / "first.usda"))
+    decode = environment_module._load_dome_texture
+
+    def rewritten_first(dome, *arguments):
+        status = os.stat(texture)
+        with open(texture, "r+b") as target, open(other, "rb") as source:
+            target.write(source.read())
+        os.utime(texture, ns=(status.st_atime_ns, status.st_mtime_ns))
+        return decode(dome, *arguments)
+
+    monkeypatch.setattr(environment_module, "_load_dome_texture", rewritten_first)
+    with pytest.raises(BadInputError, match="changed while it was being read"):
+        convert(stage, n=7, output=str(tmp_path / "second.usda"))
+    assert not (tmp_path / "second.usda").exists()
+    monkeypatch.setattr(environment_module, "_load_dome_texture", decode)
+    # Run again, the new bytes are read as new (and the rig is theirs, not a cut of the old ones cached).
+    convert(stage, n=7, output=str(tmp_path / "third.usda"))
+    assert (tmp_path / "third.usda").read_bytes() == _uncached(stage, tmp_path, n=7)

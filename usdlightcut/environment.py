@@ -128,9 +128,9 @@ def _file_status(dome) -> os.stat_result | None:
 
 
 def _texture_state(dome):
-    """What tells a texture file changed: size, modification time, inode."""
+    """What tells a texture file changed: size, modification and change times (no utime resets the latter), inode."""
     status = _file_status(dome)
-    return None if status is None else (status.st_size, status.st_mtime_ns, status.st_ino)
+    return None if status is None else (status.st_size, status.st_mtime_ns, status.st_ctime_ns, status.st_ino)
 
 
 def texture_hash(dome) -> str:
@@ -266,8 +266,9 @@ def _file_state(dome) -> dict | None:
 
 
 def _facts_key(digest: str, dome, bad_texels: str, layer: str | None) -> dict:
-    return {"texture": digest, "format": dome.texture_format, "badTexels": bad_texels, "layer": layer,
-            "code": code_digest()}
+    # The extension too: it chooses the reader (OpenEXR, or OpenImageIO) of the same bytes.
+    return {"texture": digest, "extension": os.path.splitext(dome.texture_path)[1].lower(),
+            "format": dome.texture_format, "badTexels": bad_texels, "layer": layer, "code": code_digest()}
 
 
 def _remember(dome, cache, bad_texels: str, layer: str | None, texture: Texture, digest: str, layout: str,
@@ -310,8 +311,9 @@ def _remembered_environment(dome, cache, bad_texels: str, colorspace: str | None
     facts = json.loads(bytes(found["facts"]).decode())
 
     def load() -> np.ndarray:
-        texture = _load_dome_texture(dome, bad_texels, layer)
-        if _texture_state(dome) != before:
+        # Hashed again beside the decode (as a cold run does): the pixels are those of the bytes remembered.
+        texture, decoded_digest = _texture_and_hash(dome, bad_texels, layer)
+        if decoded_digest != digest or _texture_state(dome) != before:
             raise BadInputError(f"texture {dome.texture_asset!r} changed while it was being read; run again")
         rgb = texture.rgb
         if facts["layout"] != "latlong":

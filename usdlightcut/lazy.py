@@ -10,6 +10,7 @@ while ``from usdlightcut.budget import choose_n`` works as ever (PEP 562).
 from __future__ import annotations
 
 import importlib
+import importlib.util
 import sys
 from collections.abc import Callable, Mapping
 
@@ -20,7 +21,9 @@ def lazy_attributes(package: str, public: Mapping[str, str]) -> tuple[Callable, 
     """
     The ``__getattr__`` and ``__dir__`` of ``package`` whose names ``public``
     maps to their modules (``".search"``: relative to ``package``): a name
-    is imported when first asked for, then kept in the package.
+    is imported when first asked for, then kept in the package; so is a
+    submodule asked for as an attribute (``usdlightcut.texture`` after
+    ``import usdlightcut``).
 
     Examples
     --------
@@ -30,9 +33,12 @@ def lazy_attributes(package: str, public: Mapping[str, str]) -> tuple[Callable, 
     """
 
     def __getattr__(name: str):
-        if name not in public:
+        if name in public:
+            value = getattr(importlib.import_module(public[name], package), name)
+        elif _is_submodule(package, name):  # as an eager import would have bound it
+            value = importlib.import_module(f"{package}.{name}")
+        else:
             raise AttributeError(f"module {package!r} has no attribute {name!r}")
-        value = getattr(importlib.import_module(public[name], package), name)
         setattr(sys.modules[package], name, value)
         return value
 
@@ -40,3 +46,10 @@ def lazy_attributes(package: str, public: Mapping[str, str]) -> tuple[Callable, 
         return sorted(set(vars(sys.modules[package])) | set(public))
 
     return __getattr__, __dir__
+
+
+def _is_submodule(package: str, name: str) -> bool:
+    """Whether ``name`` is a module of the package ``package`` (never asked of a dunder, nor of a plain module)."""
+    if name.startswith("__") or "__path__" not in vars(sys.modules[package]):
+        return False
+    return importlib.util.find_spec(f"{package}.{name}") is not None

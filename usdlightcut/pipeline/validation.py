@@ -23,9 +23,13 @@ its metadata, read from the same ``plugInfo.json``.
 from __future__ import annotations
 
 import usdlightcut.pipeline as pipeline
+from usdlightcut.lazy import lazy_attributes
 from usdlightcut.usd.schema import declared_validator
 
-__all__ = ["VALIDATOR_NAME", "register_validator"]
+__all__ = ["VALIDATOR_NAME", "register_validator", "stage_rig_errors"]
+
+# stage_rig_errors, still importable from here, imported when first asked for (not on registering).
+__getattr__, __dir__ = lazy_attributes(__name__, {"stage_rig_errors": "usdlightcut.pipeline.stale_rigs"})
 
 VALIDATOR_NAME = "usdlightcut:RigUpToDate"
 
