@@ -6,7 +6,9 @@ Issue 15's acceptance in one run: whole conversions against the floor of the sam
 Every time is a whole ``usdlightcut`` process (Python start, imports, the
 conversion, the rig written), the median of ``--repeat`` runs, divided by
 **the floor**: a process that does only what any conversion of that stage
-must do, measured in the same run on the same stage and texture:
+must do, measured in the same run on the same stage and texture, each floor
+run just before a run of the case (so that a burst of the host's load slows
+both: this machine's speed has varied 2× within minutes):
 
     Python start + ``import numpy, OpenEXR`` + ``pxr.Usd.Stage.Open(stage)``
     + decoding the RGB channels of the stage's EXR (``OpenEXR.File``, in the
@@ -62,6 +64,7 @@ import json
 import os
 import platform
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -74,7 +77,7 @@ from pxr import Gf, Sdf, Usd, UsdGeom, UsdLux
 
 # benchmarks/ is on the path of a script run from it
 from bench_16k import write_map as write_16k_map
-from bench_cut import synthetic_map, timed
+from bench_cut import synthetic_map
 from bench_parts import ACESCG, REC709, write_stage as write_colour_stage
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -158,9 +161,9 @@ def usdlightcut(*arguments: str) -> list[str]:
     return [sys.executable, "-m", "usdlightcut", *arguments]
 
 
-def floor_seconds(stage: str, texture: str, folder: str, repeat: int, caches: Caches) -> float:
-    layer = os.path.join(folder, "floor_layer.usda")
-    return timed(lambda: run_process([sys.executable, "-c", FLOOR, stage, texture, layer], caches.fresh()), repeat)
+def floor_command(stage: str, texture: str, folder: str) -> list[str]:
+    """The floor's process for ``stage`` and its ``texture`` (see the module docstring)."""
+    return [sys.executable, "-c", FLOOR, stage, texture, os.path.join(folder, "floor_layer.usda")]
 
 
 # --- scenes ---
@@ -248,11 +251,21 @@ def budget_note(run: Run) -> str:
             f"({' '.join(str(step['n']) for step in budget['steps'])}){cached}; {errors}{beside}")
 
 
-def conversion_case(case: Case, stage: str, arguments: list[str], floor: float, repeat: int, cache) -> Run:
+def conversion_case(case: Case, stage: str, arguments: list[str], floor: list[str], repeat: int, cache) -> Run:
+    """
+    The case's conversion and its ``floor`` command run in turn, ``repeat``
+    times each, the medians compared: a burst of the host's load then slows
+    both, not one of them (this machine's speed varies by 2x within minutes).
+    """
     case.load = os.getloadavg()[0]
     output = os.path.splitext(stage)[0] + ".rig.usda"
-    run, _ = median_run(usdlightcut(stage, "-o", output, "--json", "-q", *arguments), repeat, cache)
-    case.seconds, case.floor, case.steps = run.seconds, floor, tool_steps(run)
+    floors, runs = [], []
+    for _ in range(repeat):
+        floors.append(run_process(floor, tempfile.gettempdir()).seconds)
+        runs.append(median_run(usdlightcut(stage, "-o", output, "--json", "-q", *arguments), 1, cache)[0])
+    run = sorted(runs, key=lambda r: r.seconds)[len(runs) // 2]
+    case.seconds, case.floor, case.steps = run.seconds, statistics.median(floors), tool_steps(run)
+    floor = case.floor
     case.note = budget_note(run)
     judge(case, run.seconds / floor)
     return run
@@ -345,14 +358,13 @@ def main(argv=None) -> int:
         sky = write_exr(os.path.join(folder, "sky.exr"), synthetic_map(width))
         stage = write_dome_stage(os.path.join(folder, "sphere.usda"), sky, geometry=True)
         case = new_case(f"1. {width}x{width // 2} sun+sky, sphere, -n 64", "<= 1.3x", 1.3)
-        conversion_case(case, stage, ["-n", "64"], floor_seconds(stage, sky, folder, args.repeat, caches),
-                        args.repeat, caches.fresh)
+        conversion_case(case, stage, ["-n", "64"], floor_command(stage, sky, folder), args.repeat, caches.fresh)
         print_case(case)
 
         # 2. The defaults on the product shot: the budget's truths and its N search.
         sky_half = write_exr(os.path.join(folder, "sky_half.exr"), synthetic_map(width).astype(np.float16))
         product = write_product_shot(folder, sky_half)
-        product_floor = floor_seconds(product, sky_half, folder, args.repeat, caches)
+        product_floor = floor_command(product, sky_half, folder)
         case = new_case(f"2. product shot, {width}x{width // 2} sky, default", "<= 2x", 2.0)
         made_before = len(caches.made)
         conversion_case(case, product, [], product_floor, args.repeat, caches.fresh)
@@ -374,7 +386,7 @@ def main(argv=None) -> int:
             write_16k_map(big_sky, big_width)
             big_stage = write_dome_stage(os.path.join(folder, "sky16k.usda"), big_sky, geometry=False)
             case = new_case("4. 16384x8192, default", "<= 1.5x", 1.5)
-            run = conversion_case(case, big_stage, [], floor_seconds(big_stage, big_sky, folder, args.repeat, caches),
+            run = conversion_case(case, big_stage, [], floor_command(big_stage, big_sky, folder),
                                   args.repeat, caches.fresh)
             decoded = big_width * (big_width // 2) * 3 * 4
             memory = new_case("4. 16384x8192, peak RSS / float32 image", "<= 3x", 3.0)
