@@ -192,3 +192,21 @@ def test_bytes_changed_before_the_deferred_decode_are_refused(tmp_path, cache, m
     # Run again, the new bytes are read as new (and the rig is theirs, not a cut of the old ones cached).
     convert(stage, n=7, output=str(tmp_path / "third.usda"))
     assert (tmp_path / "third.usda").read_bytes() == _uncached(stage, tmp_path, n=7)
+
+
+@pytest.mark.parametrize("profile, sun, residual", [("storm", 500.0, False), ("blender", 500.0, False),
+                                                   ("blender", 20000.0, True)])
+def test_a_renderer_profiles_weighing_is_read_back_by_a_warm_run(tmp_path, cache, counted_decodes, profile, sun,
+                                                                  residual):
+    # -n auto weighs keys + residual for these profiles: a weighing that kept the replace rig is cached, so a
+    # warm run extracts no keys and decodes nothing; one that chose keys + residual makes its residual again.
+    stage = sky_stage(tmp_path, sun_sky_map(64, 128, sun_radiance=sun)[0])
+    rig = tmp_path / "rig.usda"  # one name: a residual rig names its texture after it
+    cold = convert(stage, profile=profile, output=str(rig))
+    assert (cold.residual is not None) == residual
+    written = {path.name: path.read_bytes() for path in tmp_path.iterdir() if path.is_file()}
+    warm = convert(stage, profile=profile, output=str(rig), force=True)
+    assert {path.name: path.read_bytes() for path in tmp_path.iterdir() if path.is_file()} == written
+    assert report_without_timings(warm) == report_without_timings(cold)
+    assert len(counted_decodes) == (2 if residual else 1)
+    assert bool(glob.glob(str(cache / "residual-declined.*"))) == (not residual)

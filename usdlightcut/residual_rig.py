@@ -18,6 +18,7 @@ in another layout gets ``inputs:texture:format = "latlong"`` beside it.
 from __future__ import annotations
 
 import hashlib
+import json
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -39,6 +40,9 @@ from usdlightcut.usd.dome import DomeSource
 from usdlightcut.writers.residual import stored_values
 
 __all__ = ["ResidualRig", "residual_rig", "residual_digest", "considered", "consider_residual"]
+
+#: The dome cache's kind of a ``-n auto`` weighing that kept the replace rig (:func:`consider_residual`).
+KEPT_REPLACE_KIND = "residual-declined"
 
 
 @dataclass
@@ -160,6 +164,15 @@ def consider_residual(environment: Environment, dome: DomeSource, plan: Plan, *,
     search's own, ``truth["reference"]``, when it left one).
     """
     progress = progress or Progress(enabled=False)
+    # A weighing that kept the replace rig is kept in the dome cache: a warm run then extracts no keys (nor
+    # decodes the texture for them). One that chose keys + residual needs the rig, so is made again.
+    kept_key = None if cache is None or key is None else {
+        **key, "plan": plan.signature(), "tolerance": float(tolerance), "maxN": int(max_n), "angle": angle,
+        "replace": None if replace_budget is None else {
+            name: replace_budget[name] for name in ("met", "tolerance", "n", "bound") if name in replace_budget}}
+    kept = None if kept_key is None else cache.get(KEPT_REPLACE_KIND, kept_key)
+    if kept is not None:
+        return None, json.loads(bytes(kept["choice"]).decode())
     rig = residual_rig(environment, dome, weights=weights, total_energy=table.total, angle=angle, required=False)
     keys = rig.result.lights
     share = sum(key.share for key in rig.extraction.keys)
@@ -174,6 +187,9 @@ def consider_residual(environment: Environment, dome: DomeSource, plan: Plan, *,
     if measured is not None:
         choice["errors"] = measured["errors"]
     if not chosen:
+        if kept_key is not None:
+            cache.put(KEPT_REPLACE_KIND, kept_key,
+                      {"choice": np.frombuffer(json.dumps(choice, sort_keys=True).encode(), np.uint8)})
         return None, choice
     replaced = None if replace_budget is None else {
         name: replace_budget[name] for name in ("n", "met", "errors", "bound") if name in replace_budget}
