@@ -205,6 +205,11 @@ cache = ArrayCache(folder, max_bytes=max_bytes)
 arrays = {"sums": np.random.default_rng(7).random((256, 512)), "rows": np.arange(256, dtype=np.int32)}
 print("ready", flush=True)
 sys.stdin.readline()  # every process starts its rounds at once, not one after another's import
+if sys.argv[5] == "read":  # its rounds while the writer writes: not all done before the writer's first put
+    import glob, os, time
+    deadline = time.monotonic() + 60
+    while not glob.glob(os.path.join(folder, "table.*.arrays")) and time.monotonic() < deadline:
+        time.sleep(0.001)
 for i in range(rounds):
     key = {"dome": "d", "entry": i % int(sys.argv[4])}
     if sys.argv[5] == "write":
