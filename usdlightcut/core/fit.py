@@ -65,7 +65,7 @@ import numpy as np
 
 from usdlightcut.core.geometry import nearby_blocks, tangent_frame
 from usdlightcut.core.irradiance import (
-    FIT_NORMALS, TARGET_CELLS, DomeTargets, IrradianceTarget, cap_fraction_above, cap_irradiance, fit_normals,
+    FIT_NORMALS, DomeTargets, IrradianceTarget, cap_fraction_above, cap_irradiance, fit_normals,
     irradiance_target,
 )
 from usdlightcut.core.fit_targets import fit_target_size

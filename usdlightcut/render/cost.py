@@ -69,7 +69,6 @@ the time the dome takes at that count).
 from __future__ import annotations
 
 import math
-import os
 from dataclasses import dataclass
 from time import perf_counter, process_time
 
