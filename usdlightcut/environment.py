@@ -197,6 +197,18 @@ def bad_texel_warning(counts: dict, policy: str) -> list[str]:
     return [f"{counts['any']} bad texel(s) ({kinds}) {rule}; see --bad-texels"]
 
 
+def _changed(dome) -> BadInputError:
+    return BadInputError(f"texture {dome.texture_asset!r} changed while it was being read; run again")
+
+
+def _latlong(dome, rgb: np.ndarray, layout: str) -> np.ndarray:
+    """The texels of another ``layout`` resampled to latlong; a map that layout cannot hold is bad input."""
+    try:
+        return to_latlong(rgb, layout)
+    except ValueError as error:
+        raise BadInputError(f"texture {dome.texture_asset!r}: {error}") from None
+
+
 def _layout(dome, texture) -> tuple[str, str]:
     """The texture's layout and why: as authored, or what ``automatic`` finds."""
     if dome.texture_format != "automatic":
@@ -240,17 +252,14 @@ def load_environment(dome, *, bad_texels: str = "zero", colorspace: str | None =
         before = _texture_state(dome)
         texture, digest = _texture_and_hash(dome, bad_texels, layer)
         if _texture_state(dome) != before:
-            raise BadInputError(f"texture {dome.texture_asset!r} changed while it was being read; run again")
+            raise _changed(dome)
     layout, layout_reason = _layout(dome, texture)
     color_space = resolve_color_space(colorspace, dome.texture_color_space, texture.chromaticities)
     timings["texture"] = perf_counter() - start
     if layout != "latlong":
         start = perf_counter()
         with progress.step(f"resampling the {layout} map to latlong"):
-            try:
-                texture.rgb = to_latlong(texture.rgb, layout)
-            except ValueError as error:
-                raise BadInputError(f"texture {dome.texture_asset!r}: {error}") from None
+            texture.rgb = _latlong(dome, texture.rgb, layout)
         timings["resample"] = perf_counter() - start
     _remember(dome, cache, bad_texels, layer, texture, digest, layout, layout_reason)
     return Environment(texture, digest, layout, layout_reason, color_space, timings)
@@ -307,21 +316,15 @@ def _remembered_environment(dome, cache, bad_texels: str, colorspace: str | None
     if texture_hash(dome) != digest:
         return None  # new bytes under the same state: decoded as any new file
     if _texture_state(dome) != before:
-        raise BadInputError(f"texture {dome.texture_asset!r} changed while it was being read; run again")
+        raise _changed(dome)
     facts = json.loads(bytes(found["facts"]).decode())
 
     def load() -> np.ndarray:
         # Hashed again beside the decode (as a cold run does): the pixels are those of the bytes remembered.
         texture, decoded_digest = _texture_and_hash(dome, bad_texels, layer)
         if decoded_digest != digest or _texture_state(dome) != before:
-            raise BadInputError(f"texture {dome.texture_asset!r} changed while it was being read; run again")
-        rgb = texture.rgb
-        if facts["layout"] != "latlong":
-            try:
-                rgb = to_latlong(rgb, facts["layout"])
-            except ValueError as error:
-                raise BadInputError(f"texture {dome.texture_asset!r}: {error}") from None
-        return rgb
+            raise _changed(dome)
+        return texture.rgb if facts["layout"] == "latlong" else _latlong(dome, texture.rgb, facts["layout"])
 
     chromaticities = None if facts["chromaticities"] is None else tuple(facts["chromaticities"])
     texture = DeferredTexture(facts["shape"], load, channels=facts["channels"], envmap=facts["envmap"],

@@ -200,7 +200,7 @@ def _choice_key(key: dict, plan: Plan, tolerance: float, max_n: int, sampler: st
     """What the budget's choice is kept in the dome cache by (``rgb``: the map, or what holds it, as :func:`choose_n`)."""
     size = list(rgb.shape) if isinstance(rgb, np.ndarray) else [*rgb.shape, 3]
     return {**key, "plan": plan.signature(), "tolerance": _rounded([tolerance]), "maxN": int(max_n),
-            "sampler": sampler, "size": size, "up": _rounded(dome["up"]), "effects": list(plan.effects),
+            "sampler": sampler, "size": size, "effects": list(plan.effects),
             "alpha": _rounded(plan.glossy_alpha or ()), **{name: _rounded(value) for name, value in dome.items()}}
 
 
