@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from usdlightcut.core.projection import (
+    block_sums,
     direction_to_uv,
     row_solid_angles,
     texel_directions,
@@ -98,3 +99,25 @@ class TestRowSolidAngles:
         h, w = 4, 8
         midpoint = np.sin(math.pi * (np.arange(h) + 0.5) / h) * (math.pi / h) * (2 * math.pi / w)
         assert not np.allclose(row_solid_angles(h, w), midpoint, rtol=1e-3)
+
+
+class TestBlockSums:
+    @pytest.mark.parametrize("height, width, block", [(32, 64, 8), (37, 70, 8), (16, 32, 1), (40, 96, 16)])
+    def test_each_block_holds_its_texels_energy_and_moment(self, height, width, block):
+        # Σ e and Σ e·d texel by texel in float64 (d from the conventions' reference), block by block; rows and
+        # columns that do not fill a last block make a smaller one.
+        rng = np.random.default_rng(height + width)
+        rgb = (rng.random((height, width, 3)) ** 6 * 40).astype(np.float32)
+        solid_angle = reference_solid_angles(height, width)
+        energy, moment = block_sums(rgb, solid_angle, block)
+        texel = rgb.astype(np.float64) * solid_angle[:, None, None]
+        rows, columns = -(-height // block), -(-width // block)
+        directions = np.array([[reference_direction(c, r, height, width) for c in range(width)] for r in range(height)])
+        want_energy = np.zeros((rows, columns, 3))
+        want_moment = np.zeros((rows, columns, 3, 3))
+        for r in range(height):
+            for c in range(width):
+                want_energy[r // block, c // block] += texel[r, c]
+                want_moment[r // block, c // block] += texel[r, c][:, None] * directions[r, c][None, :]
+        np.testing.assert_allclose(energy, want_energy.reshape(-1, 3), rtol=1e-6)  # float32 products along a row
+        np.testing.assert_allclose(moment, want_moment.reshape(-1, 3, 3), rtol=1e-6, atol=1e-6 * texel.max() * block)

@@ -245,20 +245,22 @@ def block_sums(rgb: np.ndarray, row_weights: np.ndarray, block: int) -> tuple[np
         spread[:, channel, channel, :] = basis
     reduced = (np.ascontiguousarray(rgb).reshape(height * columns, block * channels)
                @ spread.reshape(block * channels, channels * 3)).reshape(height, columns, channels, 3)
-    reduced = reduced.astype(np.float64) * np.asarray(row_weights, np.float64)[:, None, None, None]
+    # Then the rows of each block, in float64: energy Δω, Δω cos θ and Δω sin θ are row factors, and the
+    # column factors sin φ₀, cos φ₀ apply after the rows' sum (a linear map): one batched product, the
+    # full-size arrays touched once.
+    reduced = reduced.astype(np.float64).reshape(height, columns * channels * 3)
+    theta, weights = row_polar_centres(height), np.asarray(row_weights, np.float64)
+    factors = np.stack([weights, weights * np.cos(theta), weights * np.sin(theta)])
+    short = rows * block - height  # a last, shorter block of rows: zero rows of no weight
+    if short:
+        factors, reduced = np.pad(factors, ((0, 0), (0, short))), np.pad(reduced, ((0, short), (0, 0)))
+    summed = np.matmul(factors.reshape(3, rows, block).transpose(1, 0, 2), reduced.reshape(rows, block, -1))
+    summed = summed.reshape(rows, 3, columns, channels, 3)  # (row block, factor, column block, channel, basis)
     start = column_azimuths(width)[::block][:columns]
     sin0, cos0 = np.sin(start)[None, :, None], np.cos(start)[None, :, None]
-    plain = reduced[..., 0]
-    sines = sin0 * reduced[..., 1] + cos0 * reduced[..., 2]  # Σ e sin φ
-    cosines = cos0 * reduced[..., 1] - sin0 * reduced[..., 2]  # Σ e cos φ
-    theta = row_polar_centres(height)
-    row_start = np.arange(0, height, block)
-
-    def by_rows(values: np.ndarray, weights: np.ndarray) -> np.ndarray:
-        return np.add.reduceat(values * weights[:, None, None], row_start, axis=0)
-
-    x = by_rows(sines, np.sin(theta))
-    y = by_rows(plain, np.cos(theta))
-    z = -by_rows(cosines, np.sin(theta))
-    energy = by_rows(plain, np.ones(height)).reshape(rows * columns, channels)
+    along_cos, along_sin = summed[:, 2, ..., 1], summed[:, 2, ..., 2]  # Σ e sin θ cos δ, Σ e sin θ sin δ
+    x = sin0 * along_cos + cos0 * along_sin  # Σ e sin θ sin(φ₀ + δ)
+    y = summed[:, 1, ..., 0]
+    z = sin0 * along_sin - cos0 * along_cos  # −Σ e sin θ cos(φ₀ + δ)
+    energy = np.ascontiguousarray(summed[:, 0, ..., 0]).reshape(rows * columns, channels)
     return energy, np.stack([x, y, z], axis=-1).reshape(rows * columns, channels, 3)
