@@ -102,14 +102,15 @@ class TestRowSolidAngles:
 
 
 class TestBlockSums:
+    @pytest.mark.parametrize("batched", [False, True])
     @pytest.mark.parametrize("height, width, block", [(32, 64, 8), (37, 70, 8), (16, 32, 1), (40, 96, 16)])
-    def test_each_block_holds_its_texels_energy_and_moment(self, height, width, block):
+    def test_each_block_holds_its_texels_energy_and_moment(self, height, width, block, batched):
         # Σ e and Σ e·d texel by texel in float64 (d from the conventions' reference), block by block; rows and
         # columns that do not fill a last block make a smaller one.
         rng = np.random.default_rng(height + width)
         rgb = (rng.random((height, width, 3)) ** 6 * 40).astype(np.float32)
         solid_angle = reference_solid_angles(height, width)
-        energy, moment = block_sums(rgb, solid_angle, block)
+        energy, moment = block_sums(rgb, solid_angle, block, batched=batched)
         texel = rgb.astype(np.float64) * solid_angle[:, None, None]
         rows, columns = -(-height // block), -(-width // block)
         directions = np.array([[reference_direction(c, r, height, width) for c in range(width)] for r in range(height)])
@@ -121,3 +122,10 @@ class TestBlockSums:
                 want_moment[r // block, c // block] += texel[r, c][:, None] * directions[r, c][None, :]
         np.testing.assert_allclose(energy, want_energy.reshape(-1, 3), rtol=1e-6)  # float32 products along a row
         np.testing.assert_allclose(moment, want_moment.reshape(-1, 3, 3), rtol=1e-6, atol=1e-6 * texel.max() * block)
+
+    def test_the_batched_rows_are_the_same_sums(self):
+        # The truths' batched rows and the fit's row-by-row ones: the same numbers but for rounding.
+        rgb = (np.random.default_rng(9).random((96, 192, 3)) ** 8 * 1000).astype(np.float32)
+        solid_angle = reference_solid_angles(96, 192)
+        for plain, batched in zip(block_sums(rgb, solid_angle, 16), block_sums(rgb, solid_angle, 16, batched=True)):
+            np.testing.assert_allclose(batched, plain, rtol=0, atol=1e-14 * np.abs(plain).max())

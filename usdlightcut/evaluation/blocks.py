@@ -69,7 +69,7 @@ class BlockSums:
                     b *= 2
             else:
                 height, width = self.rgb.shape[:2]
-                energy, moment = block_sums(self.rgb, row_solid_angles(height, width), block)
+                energy, moment = block_sums(self.rgb, row_solid_angles(height, width), block, batched=True)
                 rows, columns = -(-height // block), -(-width // block)
             self._sums[block] = (energy, moment, rows, columns)
         return self._sums[block][:2]

@@ -198,7 +198,8 @@ def coarser_block_sums(energy: np.ndarray, moment: np.ndarray, rows: int, column
     return e.reshape(rows2 * columns2, channels), m.reshape(rows2 * columns2, channels, 3), rows2, columns2
 
 
-def block_sums(rgb: np.ndarray, row_weights: np.ndarray, block: int) -> tuple[np.ndarray, np.ndarray]:
+def block_sums(rgb: np.ndarray, row_weights: np.ndarray, block: int, *,
+               batched: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """
     Energy ``Σ e`` and vector irradiance ``Σ e·d`` of every ``block×block``
     group of texels of a latlong map, with texel energy
@@ -214,6 +215,11 @@ def block_sums(rgb: np.ndarray, row_weights: np.ndarray, block: int) -> tuple[np
     type: a block's 16 texels lose nothing that matters), a small one the
     rows: O(W·H).
 
+    ``batched``: the rows summed by one batched product instead
+    (:func:`_rows_by_product`, 4× faster at 4096×2048; the same sums to
+    ~5e-16, rounded otherwise). The evaluator's truths use it; the fit's
+    targets and the keys keep the rounding the committed rigs were made with.
+
     Examples
     --------
     A constant map as one block has no net direction; a texel's moment
@@ -224,7 +230,7 @@ def block_sums(rgb: np.ndarray, row_weights: np.ndarray, block: int) -> tuple[np
     >>> energy, moment = block_sums(rgb, dw, 32)
     >>> bool(np.isclose(energy[0, 0], 4 * np.pi)), bool(np.allclose(moment, 0))
     (True, True)
-    >>> energy, moment = block_sums(rgb, dw, 1)
+    >>> energy, moment = block_sums(rgb, dw, 1, batched=True)
     >>> bool(np.allclose(moment[:, 0], (dw[:, None, None] * texel_directions(16, 32)).reshape(-1, 3)))
     True
     """
@@ -245,22 +251,50 @@ def block_sums(rgb: np.ndarray, row_weights: np.ndarray, block: int) -> tuple[np
         spread[:, channel, channel, :] = basis
     reduced = (np.ascontiguousarray(rgb).reshape(height * columns, block * channels)
                @ spread.reshape(block * channels, channels * 3)).reshape(height, columns, channels, 3)
-    # Then the rows of each block, in float64: energy Δω, Δω cos θ and Δω sin θ are row factors, and the
-    # column factors sin φ₀, cos φ₀ apply after the rows' sum (a linear map): one batched product, the
-    # full-size arrays touched once.
-    reduced = reduced.astype(np.float64).reshape(height, columns * channels * 3)
-    theta, weights = row_polar_centres(height), np.asarray(row_weights, np.float64)
-    factors = np.stack([weights, weights * np.cos(theta), weights * np.sin(theta)])
-    short = rows * block - height  # a last, shorter block of rows: zero rows of no weight
-    if short:
-        factors, reduced = np.pad(factors, ((0, 0), (0, short))), np.pad(reduced, ((0, short), (0, 0)))
-    summed = np.matmul(factors.reshape(3, rows, block).transpose(1, 0, 2), reduced.reshape(rows, block, -1))
-    summed = summed.reshape(rows, 3, columns, channels, 3)  # (row block, factor, column block, channel, basis)
     start = column_azimuths(width)[::block][:columns]
     sin0, cos0 = np.sin(start)[None, :, None], np.cos(start)[None, :, None]
+    if batched:
+        energy, x, y, z = _rows_by_product(reduced, np.asarray(row_weights, np.float64), block, sin0, cos0)
+        return energy.reshape(rows * columns, channels), np.stack([x, y, z], axis=-1).reshape(rows * columns,
+                                                                                            channels, 3)
+    reduced = reduced.astype(np.float64) * np.asarray(row_weights, np.float64)[:, None, None, None]
+    plain = reduced[..., 0]
+    sines = sin0 * reduced[..., 1] + cos0 * reduced[..., 2]  # Σ e sin φ
+    cosines = cos0 * reduced[..., 1] - sin0 * reduced[..., 2]  # Σ e cos φ
+    theta = row_polar_centres(height)
+    row_start = np.arange(0, height, block)
+
+    def by_rows(values: np.ndarray, weights: np.ndarray) -> np.ndarray:
+        return np.add.reduceat(values * weights[:, None, None], row_start, axis=0)
+
+    x = by_rows(sines, np.sin(theta))
+    y = by_rows(plain, np.cos(theta))
+    z = -by_rows(cosines, np.sin(theta))
+    energy = by_rows(plain, np.ones(height)).reshape(rows * columns, channels)
+    return energy, np.stack([x, y, z], axis=-1).reshape(rows * columns, channels, 3)
+
+
+def _rows_by_product(reduced: np.ndarray, row_weights: np.ndarray, block: int, sin0: np.ndarray,
+                     cos0: np.ndarray) -> tuple[np.ndarray, ...]:
+    """
+    :func:`block_sums`' rows, from its column sums ``reduced`` ``(H, columns,
+    channels, 3)``: energy and the moment's x, y, z per block ``(rows,
+    columns, channels)``. The row factors (Δω, Δω cos θ, Δω sin θ) weigh the
+    rows of each block in one batched product, in float64; the column
+    factors sin φ₀, cos φ₀ apply after the rows' sum (a linear map): the
+    full-size arrays are touched once.
+    """
+    height, columns, channels = reduced.shape[:3]
+    rows = -(-height // block)
+    flat = reduced.astype(np.float64).reshape(height, columns * channels * 3)
+    theta = row_polar_centres(height)
+    factors = np.stack([row_weights, row_weights * np.cos(theta), row_weights * np.sin(theta)])
+    short = rows * block - height  # a last, shorter block of rows: zero rows of no weight
+    if short:
+        factors, flat = np.pad(factors, ((0, 0), (0, short))), np.pad(flat, ((0, short), (0, 0)))
+    summed = np.matmul(factors.reshape(3, rows, block).transpose(1, 0, 2), flat.reshape(rows, block, -1))
+    summed = summed.reshape(rows, 3, columns, channels, 3)  # (row block, factor, column block, channel, basis)
     along_cos, along_sin = summed[:, 2, ..., 1], summed[:, 2, ..., 2]  # Σ e sin θ cos δ, Σ e sin θ sin δ
     x = sin0 * along_cos + cos0 * along_sin  # Σ e sin θ sin(φ₀ + δ)
-    y = summed[:, 1, ..., 0]
     z = sin0 * along_sin - cos0 * along_cos  # −Σ e sin θ cos(φ₀ + δ)
-    energy = np.ascontiguousarray(summed[:, 0, ..., 0]).reshape(rows * columns, channels)
-    return energy, np.stack([x, y, z], axis=-1).reshape(rows * columns, channels, 3)
+    return summed[:, 0, ..., 0], x, summed[:, 1, ..., 0], z
