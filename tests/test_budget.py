@@ -185,37 +185,6 @@ class TestAutomaticN:
         assert all(bound(step) > 0.02 for n, step in steps.items() if n < automatic.n)
         assert len(steps) < AUTO_LADDER.index(automatic.n) + 1, "bracketing tries fewer N than walking"
 
-    def test_the_rigs_made_beside_the_truth_change_nothing_but_the_wait(self, tmp_path, monkeypatch):
-        import time
-
-        import usdlightcut.budget.search as search
-
-        stage = scene_stage(tmp_path, material=CLAY, ground=True)
-        budget_truth = search.budget_truth
-
-        def slow_truth(*arguments, **keywords):  # a truth slower than every rig up to AHEAD_MAX_N
-            time.sleep(1.0)
-            return budget_truth(*arguments, **keywords)
-
-        monkeypatch.setattr(search, "budget_truth", slow_truth)
-        runs = {}
-        for ahead in (0, search.AHEAD_MAX_N):
-            monkeypatch.setattr(search, "AHEAD_MAX_N", ahead)
-            output = tmp_path / f"ahead_{ahead}.usda"
-            conversion = convert(stage, output=str(output), tolerance=0.02, cache=False)
-            runs[ahead] = conversion, output.read_bytes()
-        (alone, alone_layer), (ahead, ahead_layer) = runs[0], runs[search.AHEAD_MAX_N]
-        tried = [step["n"] for step in ahead.budget["steps"]]
-        assert ahead.n == alone.n and tried == [step["n"] for step in alone.budget["steps"]]
-        assert [step["errors"] for step in ahead.budget["steps"]] == [step["errors"] for step in alone.budget["steps"]]
-        assert ahead_layer == alone_layer
-        # Every rung up to AHEAD_MAX_N was made during the truth's second (N = 12 is chosen, from 4, 6, 8, 12
-        # tried: 16 was made for nothing); those the search did not try are timed apart from the ones it did.
-        unused = [n for n in AUTO_LADDER if 4 < n <= search.AHEAD_MAX_N and n not in tried]
-        assert unused and ahead.timings["cut and fit (made ahead, not tried)"] > 0
-        assert "cut and fit (made ahead, not tried)" not in alone.timings
-        assert ahead.timings["dome truth"] < alone.timings["dome truth"]
-
     def test_an_unreachable_tolerance_warns_and_keeps_the_best(self, tmp_path):
         conversion = convert(scene_stage(tmp_path, material=CLAY, ground=True), tolerance=1e-6, max_n=8)
         assert not conversion.budget["met"] and conversion.n <= 8

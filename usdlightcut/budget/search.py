@@ -180,7 +180,7 @@ def choose_n(
     ladder = tuple(count for count in AUTO_LADDER if count < max_n) + (int(max_n),)
     search = _Search(cut_at, table, sampler)
     (reference, truth_cache), truth_seconds, waited = _truth_beside_first_rig(
-        search, ladder, rgb, plan, tolerance, cache, key, progress, dome)
+        search, ladder[first_rung(ladder)], rgb, plan, tolerance, cache, key, progress, dome)
     if reference is not None:
         # The time the conversion waited for it (steps add up to the wall time); its own, in the report.
         timings["dome truth"] = waited
@@ -204,45 +204,22 @@ def _choice_key(key: dict, plan: Plan, tolerance: float, max_n: int, sampler: st
             "alpha": _rounded(plan.glossy_alpha or ()), **{name: _rounded(value) for name, value in dome.items()}}
 
 
-def _truth_beside_first_rig(search, ladder: tuple[int, ...], rgb, plan: Plan, tolerance: float, cache, key,
-                            progress: Progress, dome: dict) -> tuple[tuple, float, float]:
+def _truth_beside_first_rig(search, first: int, rgb, plan: Plan, tolerance: float, cache, key, progress: Progress,
+                            dome: dict) -> tuple[tuple, float, float]:
     """
     :func:`budget_truth` and the rig of the first N tried (which needs no
-    truth) at once: on a second core the rig costs no time. While the truth
-    is still being computed, the rigs of the rungs above the first, up to
-    :data:`AHEAD_MAX_N`, are made too (:func:`_rigs_ahead`). Each is what it
-    is alone (its own sums, in its own order). Returns the truth and its
-    cache state, the seconds it took and those the rigs waited for it.
+    truth) at once: on a second core the rig costs no time. Both are what
+    they are alone (each its own sums, in its own order). Returns the truth
+    and its cache state, the seconds it took and those the rig waited for it.
     """
     energy = search.table.total
-    first = first_rung(ladder)
-    with progress.step(f"the dome's truth for {', '.join(plan.effects) or 'nothing seen'}, "
-                       f"and {ladder[first]} lights"):
+    with progress.step(f"the dome's truth for {', '.join(plan.effects) or 'nothing seen'}, and {first} lights"):
         pending = Background(budget_truth, rgb, plan, tolerance, cache, key, Progress(enabled=False),
-                             energy=energy, **dome)
-        search.cut(ladder[first], ahead=True)
-        _rigs_ahead(search, ladder[first + 1 :], pending.done)
+                              energy=energy, **dome)
+        search.cut(first, ahead=True)
         start = perf_counter()
         truth, seconds = pending.result()
     return truth, seconds, perf_counter() - start
-
-
-#: The largest N whose rig is made ahead, while the truth is computed. The
-#: search tries the rung above the first whenever the first misses (all the
-#: samples but sun_sky), and the N it then jumps to lies at 16 or below on
-#: the samples whose answer does (product shot, softbox studio: 12, 16 with
-#: a 4K sky); such rigs cost 0.04–0.09 s at 4096×2048, a few of them less
-#: than the truth's wait. Above 16 a rig costs more, and at most one rig's
-#: time is lost when the truth ends while it is being made.
-AHEAD_MAX_N = 16
-
-
-def _rigs_ahead(search, rungs: tuple[int, ...], finished: Callable[[], bool]) -> None:
-    """The rigs of ``rungs`` up to :data:`AHEAD_MAX_N`, in order, each started only while not ``finished()``."""
-    for count in rungs:
-        if count > AHEAD_MAX_N or finished():
-            return
-        search.cut(count, ahead=True)
 
 
 
@@ -291,11 +268,7 @@ def _searched(search: _Search, plan: Plan, reference, margins: dict, *, ladder: 
     with progress.step(f"choosing N for {100 * tolerance:g}%"):
         # Conservative: what the truth itself may be off by counts against the rig.
         chosen, steps, met = bracketed_n(measure, tolerance, ladder, margins=margins)
-    tried = {step.n for step in steps}
-    unused = sum(seconds for count, seconds in search.ahead.items() if count not in tried)
-    timings["cut and fit (every N tried)"] = search.seconds - unused
-    if unused:  # rigs made beside the truth that the search then did not need
-        timings["cut and fit (made ahead, not tried)"] = unused
+    timings["cut and fit (every N tried)"] = search.seconds
     timings["evaluation (every N tried)"] = evaluation[0]
     budget = {
         "tolerance": tolerance,

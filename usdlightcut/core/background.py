@@ -27,10 +27,9 @@ class Background:
     here. A daemon: a conversion that fails or is interrupted meanwhile
     exits without waiting for it.
 
-    >>> work = Background(sum, [1, 2, 3])
-    >>> value, seconds = work.result()
-    >>> value, seconds >= 0, work.done()
-    (6, True, True)
+    >>> value, seconds = Background(sum, [1, 2, 3]).result()
+    >>> value, seconds >= 0
+    (6, True)
     >>> Background(int, "x").result()
     Traceback (most recent call last):
     ...
@@ -49,10 +48,6 @@ class Background:
             self._outcome = (function(*arguments, **keywords), perf_counter() - start)
         except BaseException as error:  # raised again in the caller's thread
             self._outcome = (error,)
-
-    def done(self) -> bool:
-        """Whether the work has ended (:meth:`result` then returns at once)."""
-        return not self._thread.is_alive()
 
     def result(self) -> tuple[object, float]:
         self._thread.join()
