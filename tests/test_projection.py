@@ -7,6 +7,7 @@ import pytest
 
 from usdlightcut.core.projection import (
     block_sums,
+    row_block_sums,
     direction_to_uv,
     row_solid_angles,
     texel_directions,
@@ -129,3 +130,14 @@ class TestBlockSums:
         solid_angle = reference_solid_angles(96, 192)
         for plain, batched in zip(block_sums(rgb, solid_angle, 16), block_sums(rgb, solid_angle, 16, batched=True)):
             np.testing.assert_allclose(batched, plain, rtol=0, atol=1e-14 * np.abs(plain).max())
+
+
+class TestRowBlockSums:
+    @pytest.mark.parametrize("block", [1, 2, 3, 4, 7, 8, 9, 16, 17, 32, 64, 128, 129, 130, 256])
+    def test_bit_for_bit_the_reduceat_of_the_rows(self, block):
+        # The fit's targets are these sums: the committed rigs were made with reduceat's rounding.
+        rng = np.random.default_rng(block)
+        for height in (block, 3 * block, 3 * block + block // 2 + 1, 515):
+            values = rng.normal(size=(height, 7, 3)) * 10.0 ** rng.uniform(-6, 6, size=(height, 1, 1))
+            want = np.add.reduceat(values, np.arange(0, height, block), axis=0)
+            assert np.array_equal(row_block_sums(values, block), want), height

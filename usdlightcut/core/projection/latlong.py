@@ -38,6 +38,7 @@ __all__ = [
     "column_azimuths",
     "row_polar_centres",
     "block_sums",
+    "row_block_sums",
     "coarser_block_sums",
 ]
 
@@ -257,21 +258,65 @@ def block_sums(rgb: np.ndarray, row_weights: np.ndarray, block: int, *,
         energy, x, y, z = _rows_by_product(reduced, np.asarray(row_weights, np.float64), block, sin0, cos0)
         return energy.reshape(rows * columns, channels), np.stack([x, y, z], axis=-1).reshape(rows * columns,
                                                                                             channels, 3)
-    reduced = reduced.astype(np.float64) * np.asarray(row_weights, np.float64)[:, None, None, None]
+    # float32 × float64 is float64: the same products as converting first, in one pass.
+    reduced = np.multiply(reduced, np.asarray(row_weights, np.float64)[:, None, None, None])
     plain = reduced[..., 0]
     sines = sin0 * reduced[..., 1] + cos0 * reduced[..., 2]  # Σ e sin φ
     cosines = cos0 * reduced[..., 1] - sin0 * reduced[..., 2]  # Σ e cos φ
     theta = row_polar_centres(height)
-    row_start = np.arange(0, height, block)
 
     def by_rows(values: np.ndarray, weights: np.ndarray) -> np.ndarray:
-        return np.add.reduceat(values * weights[:, None, None], row_start, axis=0)
+        return row_block_sums(values * weights[:, None, None], block)
 
     x = by_rows(sines, np.sin(theta))
     y = by_rows(plain, np.cos(theta))
     z = -by_rows(cosines, np.sin(theta))
     energy = by_rows(plain, np.ones(height)).reshape(rows * columns, channels)
     return energy, np.stack([x, y, z], axis=-1).reshape(rows * columns, channels, 3)
+
+
+#: The most rows after a block's first that :func:`row_block_sums` adds as one leaf of numpy's pairwise sum.
+_PAIRWISE_LEAF = 128
+
+
+def row_block_sums(values: np.ndarray, block: int) -> np.ndarray:
+    """
+    ``np.add.reduceat(values, range(0, len(values), block), axis=0)``: the
+    sums of each ``block`` rows, bit for bit, in numpy's own order (a
+    block's first row, plus the pairwise sum of the others: from 0 below 8
+    rows, else in 8 running sums added as a tree), by whole-array adds of a
+    row of blocks at a time: 5–15× faster than reduceat along the rows,
+    which steps through memory a row at a time.
+
+    >>> values = np.random.default_rng(0).random((37, 5, 3)) * 10.0 ** np.arange(3)
+    >>> all(np.array_equal(row_block_sums(values, b), np.add.reduceat(values, np.arange(0, 37, b), axis=0))
+    ...     for b in (1, 2, 4, 8, 9, 16, 32, 64))
+    True
+    """
+    height = len(values)
+    whole = height - height % block
+    if block == 1 or block - 1 > _PAIRWISE_LEAF or whole == 0:
+        return np.add.reduceat(values, np.arange(0, height, block), axis=0)
+    blocks = values[:whole].reshape(whole // block, block, *values.shape[1:])
+    rest = blocks[:, 1:]
+    count = block - 1
+    if count < 8:
+        tail = np.zeros_like(blocks[:, 0])
+        for row in range(count):
+            tail += rest[:, row]
+    else:
+        running = [rest[:, j].copy() for j in range(8)]
+        for start in range(8, count - count % 8, 8):
+            for j in range(8):
+                running[j] += rest[:, start + j]
+        tail = ((running[0] + running[1]) + (running[2] + running[3])) + \
+            ((running[4] + running[5]) + (running[6] + running[7]))
+        for row in range(count - count % 8, count):
+            tail += rest[:, row]
+    sums = blocks[:, 0] + tail
+    if whole < height:  # a last, shorter block: its own reduceat (each block's sum is its own)
+        sums = np.concatenate([sums, np.add.reduceat(values[whole:], [0], axis=0)])
+    return sums
 
 
 def _rows_by_product(reduced: np.ndarray, row_weights: np.ndarray, block: int, sin0: np.ndarray,
