@@ -231,7 +231,8 @@ def convert(stage_path: str, options: ConvertOptions | None = None, *, progress:
     progress
         Where long steps report (silent by default).
     keep
-        A dict that gets the dome's texture as read (``"environment"``),
+        A dict that gets the dome's texture as read (``"environment"``)
+        and, with ``-n auto``, the budget's truth of it (``"reference"``),
         for a caller that measures the rig next (``--report``).
 
     Raises
@@ -263,7 +264,7 @@ def convert(stage_path: str, options: ConvertOptions | None = None, *, progress:
     weights = environment.color_space[1]
     cut_at = _cut_maker(dome, environment, options, table, cache)
     result, budget, residual, plan, options = _rig(stage_path, options, read, environment, table, cut_at,
-                                                   dome_mode_rule, outputs, timings, progress, cache)
+                                                   dome_mode_rule, outputs, timings, progress, cache, keep)
     if budget is not None and not budget["met"]:
         warnings.append(_missed_tolerance(budget, plan, options.renderer().max_lights))
     if residual is not None and options.maxscript:
@@ -310,12 +311,14 @@ def _conversion(stage_path: str, options: ConvertOptions, read: _Scene, environm
 
 
 def _rig(stage_path: str, options: ConvertOptions, read: _Scene, environment: Environment, table, cut_at,
-         dome_mode_rule: str, outputs: list, timings: dict, progress: Progress, cache: ArrayCache):
+         dome_mode_rule: str, outputs: list, timings: dict, progress: Progress, cache: ArrayCache,
+         keep: dict | None = None):
     """
     The rig: keys + residual dome when asked (or when ``-n auto`` weighs it
     and it wins, :mod:`usdlightcut.budget.residual`), else the cut of ``-n``
     or of the budget's N. Returns ``(result, budget, residual, plan,
-    options)``, the plan and options those of the rig chosen.
+    options)``, the plan and options those of the rig chosen; ``keep``
+    gets the search's truth (``"reference"``).
     """
     dome, plan, residual = read.dome, read.plan, None
     weights = environment.color_space[1]
@@ -354,6 +357,8 @@ def _rig(stage_path: str, options: ConvertOptions, read: _Scene, environment: En
                 result, budget = _cut(options, environment, dome, plan, cut_at, table, timings, progress, cache)
             if residual is None:
                 budget = {**budget, "domeModeChoice": chosen}
+        if keep is not None and truth.get("reference") is not None:
+            keep["reference"] = truth["reference"]
     return result, budget, residual, plan, options
 
 

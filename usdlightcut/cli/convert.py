@@ -163,13 +163,14 @@ def _convert(arguments: argparse.Namespace) -> int:
     options = conversion_options(arguments)
     progress = Progress(enabled=False if arguments.quiet or arguments.json else None)
     evaluated = arguments.report or arguments.report_effects is not None
-    kept = {} if evaluated else None  # the texture read, measured against next rather than read again
+    # The texture read and the budget's truth, measured against next rather than read and made again.
+    kept = {} if evaluated else None
     conversion = convert(arguments.stage, options, progress=progress, keep=kept)
     report = conversion.report()
     if evaluated:
         start = perf_counter()
         report["evaluation"] = _evaluation(arguments.stage, conversion, options, arguments.report_effects,
-                                           kept.get("environment"))
+                                           kept.get("environment"), kept.get("reference"))
         report["timings"]["evaluation"] = round(perf_counter() - start, 6)
     if not arguments.quiet:
         for warning in conversion_warnings(report):
@@ -186,7 +187,7 @@ def _convert(arguments: argparse.Namespace) -> int:
 
 
 def _evaluation(stage: str, conversion: Conversion, options: ConvertOptions, effects: tuple[str, ...] | None,
-                environment) -> dict:
+                environment, reference=None) -> dict:
     """The evaluator's report on the rig just written: of ``effects``, else of those the scene uses."""
     plan = conversion.plan
     return evaluate_rig(
@@ -194,7 +195,7 @@ def _evaluation(stage: str, conversion: Conversion, options: ConvertOptions, eff
         effects=effects or plan.effects, glossy_alpha=None if effects else (plan.glossy_alpha or None),
         # the dome read as the conversion read it
         profile=options.profile, bad_texels=options.bad_texels, colorspace=options.colorspace, time=options.time,
-        layer=options.layer, environment=environment,
+        layer=options.layer, environment=environment, reference=reference,
     )
 
 

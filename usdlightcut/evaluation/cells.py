@@ -101,7 +101,8 @@ class Cells:
 
     def take(self, keep: np.ndarray) -> "Cells":
         """The cells selected by ``keep`` (a mask or indices)."""
-        return Cells(*(getattr(self, name)[keep] for name in self.__dataclass_fields__))
+        index = np.flatnonzero(keep) if np.asarray(keep).dtype == bool else keep
+        return Cells(*(np.take(getattr(self, name), index, axis=0) for name in self.__dataclass_fields__))
 
     def joined(self, other: "Cells") -> "Cells":
         """These cells followed by ``other``'s."""

@@ -132,11 +132,14 @@ class _Horizons:
         self.normals = normals  #: in the dome's frame
         self.points = len(normals)
 
+    # np.take, not fancy indexing: the same rows gathered, several times faster for rows of a 2-D array.
     def contributions(self, cells: Cells, point: np.ndarray, cell: np.ndarray) -> np.ndarray:
-        return np.maximum(np.einsum("pk,pck->pc", self.normals[point], cells.moment[cell]), 0.0)
+        return np.maximum(np.einsum("pk,pck->pc", np.take(self.normals, point, axis=0),
+                                    np.take(cells.moment, cell, axis=0)), 0.0)
 
     def shares(self, cells: Cells, point: np.ndarray, cell: np.ndarray) -> np.ndarray:
-        return self._shares(np.einsum("pk,pk->p", self.normals[point], cells.centre[cell]), cells, cell)
+        cosine = np.einsum("pk,pk->p", np.take(self.normals, point, axis=0), np.take(cells.centre, cell, axis=0))
+        return self._shares(cosine, cells, cell)
 
     def all_contributions(self, cells: Cells) -> np.ndarray:
         return moment_irradiance(self.normals, cells.moment, single=True)

@@ -44,7 +44,6 @@ class Dome:
     rotation: np.ndarray  #: dome-to-world rotation
     luminance_weights: np.ndarray  #: of the texture's colour space
     sums: BlockSums  #: the map's block sums, shared by every truth
-    energy: float  #: its luminance ``∫ Y dω``, in float64 from the texels
     up: np.ndarray  #: the world's up (the ground normal of the shadow case)
     glossy_alpha: tuple  #: GGX roughnesses α of the glossy effect
     accuracy: float = 1e-3  #: the certified bound a certified truth refines to, relative

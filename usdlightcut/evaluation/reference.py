@@ -18,7 +18,7 @@ import math
 
 import numpy as np
 
-from usdlightcut.core.background import each_beside
+from usdlightcut.core.background import Background, each_beside
 from usdlightcut.core.colour import BT709_LUMINANCE
 from usdlightcut.core.effects import EFFECTS
 from usdlightcut.core.irradiance import block_size
@@ -78,6 +78,37 @@ def _unpacked(saved: dict, effects: tuple) -> dict:
     return restored
 
 
+def _texel_energy(rgb: np.ndarray, weights: np.ndarray) -> float:
+    """``Σ w·L Δω`` over the texels in float64 (``weights``: the scale times the luminance weights)."""
+    height, width = rgb.shape[:2]
+    return float((row_solid_angles(height, width) @ rgb.sum(axis=1, dtype=np.float64)) @ weights)
+
+
+def _matches(reuse, rgb, scale, rotation, weights, up, finest: int) -> bool:
+    """Whether ``reuse`` (a :class:`DomeReference` or None) holds truths of this very dome, from the same sums."""
+    if reuse is None or reuse._dome.rgb is not rgb or reuse.sums.finest != finest:
+        return False
+    mine = (scale, rotation, weights, up)
+    theirs = (reuse._dome.scale, reuse._dome.rotation, reuse._dome.luminance_weights, reuse._dome.up)
+    return all(np.array_equal(np.asarray(a, np.float64), b) for a, b in zip(mine, theirs))
+
+
+def _taken(reuse, effect: str, index: int, accuracy: float):
+    """
+    The truth ``index`` of ``effect`` that ``reuse`` (matched already, or
+    None) gives this reference, or None: a certified one taken up from its
+    grid (:meth:`~usdlightcut.evaluation.refinement.CertifiedTruth.adopted`),
+    one that is the same at any block fraction (``shared``) as it is.
+    """
+    truths = reuse.truths.get(effect) if reuse is not None else None
+    if truths is None:
+        return None
+    truth = truths[index]
+    if getattr(truth, "adoptable", False):
+        return truth.adopted(accuracy)
+    return truth if getattr(truth, "shared", False) else None
+
+
 def _cells(truth, fraction: float) -> int:
     """The block count a truth's grid starts from: a certified truth's own, refined as it needs."""
     return truth.cells if getattr(truth, "certified", False) else int(truth.cells * fraction)
@@ -131,6 +162,15 @@ class DomeReference:
         What :meth:`saved` gave for the same dome and options (a cache's
         entry): the truths are taken from it instead of computed. Raises
         ValueError if it does not hold them.
+    reuse
+        Another reference of the same map (the same array), scale,
+        rotation, luminance weights and up (the budget's, for
+        ``--report``): its certified truths of the effects asked, and its
+        block sums, are taken up instead of computed again — each truth
+        what this reference would compute alone, the same numbers, its
+        rounds of refinement made once (:meth:`CertifiedTruth.adopted
+        <usdlightcut.evaluation.refinement.CertifiedTruth.adopted>`).
+        Ignored where it does not match.
 
     The diffuse truth's dense sums use float32 products (rounding 1e-7
     relative).
@@ -151,6 +191,7 @@ class DomeReference:
         saved: dict | None = None,
         tighten: float | None = REPORT_SHARE,
         energy: float | None = None,
+        reuse: "DomeReference | None" = None,
     ):
         unknown = sorted(set(effects) - set(EFFECTS))
         if unknown:
@@ -165,31 +206,45 @@ class DomeReference:
         if not accuracy > 0:
             raise ValueError(f"accuracy must be positive, got {accuracy}")
         restored = _unpacked(saved, self.effects) if saved is not None else None
-        sums = BlockSums(rgb)
+        # One pass over the texels, at the finest block any truth starts from or refines through
+        # (the certified truths' quarters come from the blocks down to PYRAMID_CELLS); every coarser
+        # block is summed from it, so a truth's sums never depend on which other effects were asked.
+        finest = min([block_size(height, width, PYRAMID_CELLS)]
+                     + [block_size(height, width, _cells(TRUTHS[effect][0], fraction[effect]))
+                        for effect in self.effects])
+        if restored is not None or not _matches(reuse, rgb, scale, rotation, self.weights, up, finest):
+            reuse = None
+        sums = reuse.sums if reuse is not None else BlockSums(rgb)
         if restored is None:
-            # One pass over the texels, at the finest block any truth starts from or refines through
-            # (the certified truths' quarters come from the blocks down to PYRAMID_CELLS); every coarser
-            # block is summed from it, so a truth's sums never depend on which other effects were asked.
             if self.effects:
-                sums(min([block_size(height, width, PYRAMID_CELLS)]
-                         + [block_size(height, width, _cells(TRUTHS[effect][0], fraction[effect]))
-                            for effect in self.effects]))
-            if energy is None:  # in float64 from the texels: the energy ratio is checked to 1e-6
-                totals = row_solid_angles(height, width) @ rgb.sum(axis=1, dtype=np.float64)
-                energy = float(totals @ (scale * self.weights))
-            self.energy = float(energy)
+                sums(finest)
+            # In float64 from the texels (the energy ratio is checked to 1e-6), beside the truths: only a
+            # rig's measure needs it.
+            self._energy = (float(energy), 0.0) if energy is not None else Background(
+                _texel_energy, rgb, scale * self.weights)
         else:
-            self.energy = restored.pop("energy")
-        dome = Dome(rgb, scale, np.asarray(rotation, np.float64), self.weights, sums, self.energy,
+            self._energy = (restored.pop("energy"), 0.0)
+        dome = Dome(rgb, scale, np.asarray(rotation, np.float64), self.weights, sums,
                     np.asarray(up, np.float64), tuple(glossy_alpha), float(accuracy))
+        self.sums = sums
+        self._dome = dome
+
         def made(effect: str) -> tuple:
-            return tuple(truth(dome, fraction[effect], None if restored is None else restored[effect][index])
+            return tuple(_taken(reuse, effect, index, dome.accuracy)
+                         or truth(dome, fraction[effect], None if restored is None else restored[effect][index])
                          for index, truth in enumerate(TRUTHS[effect]))
 
         try:  # each effect's truths beside the others' (each reads only the shared block sums)
             self.truths = dict(zip(self.effects, each_beside(made, self.effects)))
         except KeyError as missing:
             raise ValueError(f"the saved truths lack {missing}") from None
+
+    @property
+    def energy(self) -> float:
+        """The dome's luminance ``∫ Y dω`` (float64)."""
+        if isinstance(self._energy, Background):
+            self._energy = self._energy.result()
+        return self._energy[0]
 
     @property
     def aggregation(self) -> dict:
@@ -259,9 +314,7 @@ class DomeReference:
         shown = len(lights) - dome_lights
         carried = sum(float((emitted_energy(light) if index < shown else light.illuminance) @ self.weights)
                       for index, light in enumerate(lights))
-        if dome_lights:  # a kept dome of another texture: its light (the source's less what it lacks) is carried too
-            carried += dome_diffuse * self.energy
-        report: dict = {"energy": carried / self.energy if self.energy > 0 else math.nan}
+        report: dict = {"energy": math.nan}  # first in the report; the dome's is asked last (made beside)
 
         def measured(effect: str) -> dict:
             truths, part = self.truths[effect], dict(report)
@@ -277,6 +330,9 @@ class DomeReference:
 
         for part in each_beside(measured, self.effects):  # each effect beside the others, reported in order
             report.update(part)
+        if dome_lights:  # a kept dome of another texture: its light (the source's less what it lacks) is carried too
+            carried += dome_diffuse * self.energy
+        report["energy"] = carried / self.energy if self.energy > 0 else math.nan
         report["aggregation"] = self.aggregation
         return report
 

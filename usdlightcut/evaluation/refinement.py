@@ -17,6 +17,7 @@ This module knows nothing of USD.
 
 from __future__ import annotations
 
+import copy
 import math
 from typing import Protocol
 
@@ -103,6 +104,15 @@ class Refinement:
         self.weights = np.asarray(weights, np.float64)
         self.total = truth.all_contributions(cells)
         self.point, self.cell, self.share = truth.all_shares(cells)
+        # Each blamed pair's term, kept: a round takes a split cell's terms out of the total without
+        # computing them again (the same numbers: a pair's term does not depend on the others').
+        self.term = truth.contributions(cells, self.point, self.cell)
+        #: ``(total, bound, cells)`` after each round, the grid's first: a truth that starts again from the
+        #: grid (:meth:`CertifiedTruth.adopted`) reads the rounds already made instead of making them anew.
+        self.history = [self._state()]
+
+    def _state(self) -> tuple[np.ndarray, float, int]:
+        return self.total.copy(), self.bound(), len(self.cells)
 
     def bound(self) -> float:
         """The certified bound of :attr:`total`, relative to the truth's luminance RMS."""
@@ -112,15 +122,32 @@ class Refinement:
 
     def to(self, accuracy: float, *, max_rounds: int = 60) -> tuple[np.ndarray, float]:
         """Refine until the bound is at most ``accuracy``: ``(truth, bound)``, RGB ``(points, 3)``."""
+        total, bound, _ = self.history[self.reached(accuracy, after=len(self.history) - 1, max_rounds=max_rounds)]
+        return total.copy(), bound
+
+    def reached(self, accuracy: float, *, after: int = 0, max_rounds: int = 60) -> int:
+        """
+        The first round from ``after`` on (an index of :attr:`history`)
+        whose bound is at most ``accuracy``, refining further when none
+        made so far is; the last one if refining ends first. The rounds are
+        the same whatever accuracies were asked before: the cells split in a
+        round depend only on the cells before it.
+        """
+        for index in range(after, len(self.history)):
+            if self.history[index][1] <= accuracy:
+                return index
         for _ in range(max_rounds):
-            if not len(self.share) or self.bound() <= accuracy:
+            if not len(self.share):
                 break
             self._round()
-        return self.total.copy(), self.bound()
+            self.history.append(self._state())
+            if self.history[-1][1] <= accuracy:
+                break
+        return len(self.history) - 1
 
     def _round(self) -> None:
         """Split the most blamed cells into quarters, and sum their blamed points again from them."""
-        truth, cells, point, cell, share = self.truth, self.cells, self.point, self.cell, self.share
+        truth, cells, point, cell, share, term = self.truth, self.cells, self.point, self.cell, self.share, self.term
         blame = np.bincount(cell, share, len(cells))
         order = np.argsort(-blame, kind="stable")
         carried = np.cumsum(blame[order])
@@ -128,14 +155,18 @@ class Refinement:
         split[order[: int(np.searchsorted(carried, SPLIT_SHARE * carried[-1])) + 1]] = True
         parts, parent = quarters(self.rgb, self.scale, self.weights, cells.take(split), self.sums)
         again = split[cell]
-        self.total -= _summed(truth.contributions(cells, point[again], cell[again]), point[again], truth.points)
-        q_point, q_cell = _handed_down(split, parent, point[again], cell[again])
-        self.total += _summed(truth.contributions(parts, q_point, q_cell), q_point, truth.points)
+        # Indices once, each array gathered by them (np.take: faster than a mask on rows of 2-D arrays).
+        redone, kept = np.flatnonzero(again), np.flatnonzero(~again)
+        self.total -= _summed(np.take(term, redone, axis=0), point[redone], truth.points)
+        q_point, q_cell = _handed_down(split, parent, point[redone], cell[redone])
+        q_term = truth.contributions(parts, q_point, q_cell)
+        self.total += _summed(q_term, q_point, truth.points)
         q_share = truth.shares(parts, q_point, q_cell)
-        renumber = np.cumsum(~split) - 1
-        self.point = np.concatenate([point[~again], q_point[q_share > 0]])
-        self.cell = np.concatenate([renumber[cell[~again]], q_cell[q_share > 0] + int((~split).sum())])
-        self.share = np.concatenate([share[~again], q_share[q_share > 0]])
+        renumber, blamed = np.cumsum(~split) - 1, np.flatnonzero(q_share > 0)
+        self.point = np.concatenate([point[kept], q_point[blamed]])
+        self.cell = np.concatenate([renumber[cell[kept]], q_cell[blamed] + int((~split).sum())])
+        self.share = np.concatenate([share[kept], q_share[blamed]])
+        self.term = np.concatenate([np.take(term, kept, axis=0), np.take(q_term, blamed, axis=0)])
         self.cells = cells.take(~split).joined(parts)
 
 
@@ -186,15 +217,33 @@ class CertifiedTruth:
         self._block = block_size(height, width, GRID_CELLS)
         grid = grid_cells(dome.rgb, dome.scale, dome.luminance_weights, self._block, dome.sums)
         self._refinement = Refinement(dome.rgb, dome.scale, dome.luminance_weights, grid, truth, dome.sums)
+        self._at_round = 0  # the round of the refinement this truth stands at
         self.tighten(dome.accuracy)
+
+    @property
+    def adoptable(self) -> bool:
+        """Whether :meth:`adopted` can start again from the grid (not a truth from a cache)."""
+        return getattr(self, "_refinement", None) is not None
+
+    def adopted(self, accuracy: float) -> "CertifiedTruth":
+        """
+        The truth a new one of the same dome and grid refined to
+        ``accuracy`` would be, the same numbers, from this one's refinement
+        (shared: its rounds made once; this truth stays as it is).
+        """
+        twin = copy.copy(self)
+        twin._at_round = 0
+        twin.tighten(accuracy)
+        return twin
 
     def tighten(self, accuracy: float) -> bool:
         """Refine until the bound is at most ``accuracy``; False if it cannot (a truth from a cache)."""
         if self._refinement is None:
             return False
-        self.irradiance, bound = self._refinement.to(accuracy)
-        self.aggregation = {"bound": bound, "certified": True, "cells": len(self._refinement.cells),
-                            "texelsPerBlock": self._block}
+        self._at_round = self._refinement.reached(accuracy, after=self._at_round)
+        total, bound, cells = self._refinement.history[self._at_round]
+        self.irradiance = total.copy()
+        self.aggregation = {"bound": bound, "certified": True, "cells": cells, "texelsPerBlock": self._block}
         return True
 
     def saved(self) -> dict:

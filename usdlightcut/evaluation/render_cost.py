@@ -87,6 +87,7 @@ class RenderCostTruth:
     cells = RENDER_COST_CELLS
     certified = False
     aggregation = None
+    shared = True  #: the same at any block fraction: another reference's of the same dome is this one
 
     def __init__(self, dome: Dome, fraction: float, saved: dict | None = None):
         if saved is not None:

@@ -114,14 +114,16 @@ class _Silhouettes:
 
     def _terms(self, cells: Cells, point: np.ndarray, cell: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Per pair: the RGB term ``(P, 3)`` and its share of the bound ``(P,)``."""
-        radius = cells.radius[cell]
-        angle = np.arccos(np.clip(np.einsum("pk,pk->p", self.axis[point], cells.centre[cell]), -1.0, 1.0))
-        elevation = np.arcsin(np.clip(cells.centre[cell] @ self.up, -1.0, 1.0))
+        # np.take, not fancy indexing: the same rows gathered, several times faster for rows of a 2-D array.
+        radius, centre = cells.radius[cell], np.take(cells.centre, cell, axis=0)
+        angle = np.arccos(np.clip(np.einsum("pk,pk->p", np.take(self.axis, point, axis=0), centre), -1.0, 1.0))
+        elevation = np.arcsin(np.clip(centre @ self.up, -1.0, 1.0))
         cone = self.cone[point]
         # A one-texel cell (radius 0) is a point: wholly on one side.
         outside = (angle - radius > cone) | ((radius == 0) & (angle >= cone))
         inside = ~outside & ((angle + radius < cone) | (radius == 0))
-        term = np.where(outside[:, None], np.maximum(np.einsum("k,pck->pc", self.up, cells.moment[cell]), 0.0), 0.0)
+        lit = np.einsum("k,pck->pc", self.up, np.take(cells.moment, cell, axis=0))
+        term = np.where(outside[:, None], np.maximum(lit, 0.0), 0.0)
         # Wholly visible but across the ground's horizon: what of the cap may lie on the other side of it.
         beyond = np.sin(np.maximum(0.0, np.minimum(radius, 0.5 * math.pi) - np.abs(elevation)))
         share = np.where(outside & (np.abs(elevation) < radius), cells.luminance[cell] * beyond, 0.0)
@@ -146,7 +148,8 @@ class _Silhouettes:
             with the cell's lit ``L`` between ``max(0, up·M)`` and that plus
             what lies below the horizon.
         """
-        energy, moment, axis = cells.energy[cell], cells.moment[cell], self.axis[point]
+        energy, moment = np.take(cells.energy, cell, axis=0), np.take(cells.moment, cell, axis=0)
+        axis = np.take(self.axis, point, axis=0)
         x_lo, x_hi = np.cos(np.minimum(angle + radius, math.pi)), np.cos(np.maximum(angle - radius, 0.0))
         s = np.cos(self.cone[point])
         first = np.einsum("pk,pck->pc", axis, moment)  # X per channel

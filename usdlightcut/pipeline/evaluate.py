@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from usdlightcut.budget.residual import difference_lights
 from usdlightcut.core.effects import EFFECTS
@@ -60,6 +61,9 @@ def _kept_dome_difference(rig, environment, bad_texels: str, colorspace: str | N
                              luminance_weights=environment.color_space[1])
 
 
+# One BLAS thread, as in a conversion: the truths' products then round alike whatever the cores, so that a
+# report reusing the budget's truth (made so) and a fresh evaluation give the same digits.
+@threadpool_limits.wrap(limits=1, user_api="blas")
 def evaluate_rig(
     stage_path: str,
     rig_path: str | None = None,
@@ -73,6 +77,7 @@ def evaluate_rig(
     glossy_alpha=None,
     profile: str = "usd",
     environment=None,
+    reference: DomeReference | None = None,
 ) -> dict:
     """
     Errors of the rig layer ``rig_path`` (any rig: ours or not) against the
@@ -89,7 +94,10 @@ def evaluate_rig(
     :func:`usdlightcut.environment.load_environment` read it with these
     ``bad_texels``, ``colorspace`` and ``layer`` (the conversion's, for
     ``--report``): used, not read again, when its bytes are the source's
-    (their hash).
+    (their hash). ``reference``: a truth already made of that texture (the
+    budget's, for ``--report``): its certified truths are taken up where
+    they are of the same dome (``DomeReference(reuse=…)``), the report's
+    numbers the same as without it, their refinement not made again.
 
     Raises
     ------
@@ -115,6 +123,7 @@ def evaluate_rig(
         up=world_up(source.up_axis),
         effects=effects,
         glossy_alpha=GLOSSY_ROUGHNESS if glossy_alpha is None else tuple(glossy_alpha),
+        reuse=reference,
     )
     # Relative to what the dome gave in the source stage.
     dome_diffuse = rig.dome_diffuse / rig.source_diffuse if rig.source_diffuse > 0 else 0.0

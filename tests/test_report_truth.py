@@ -1,0 +1,113 @@
+"""
+``--report`` takes up the budget's truth (``DomeReference(reuse=…)``): the numbers are those of a fresh
+evaluation, digit for digit, the bound it states holds against the texel sum computed by brute force, and the
+budget's truth it started from is left as it was.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+
+import numpy as np
+import pytest
+
+from conftest import SAMPLES, sun_sky_map
+from test_certified_truth import brute_irradiance, brute_shadow, relative_rms
+from usdlightcut.core.cut import cut_environment
+from usdlightcut.evaluation import DomeReference, REPORT_SHARE
+
+UNIT = dict(scale=np.ones(3), rotation=np.eye(3), up=np.array([0.0, 1.0, 0.0]))
+EFFECTS = ("diffuse", "shadow")
+
+
+def budget_like(rgb, **dome):
+    """A truth as the budget makes it: certified to a tenth of a 2 % tolerance, never tightened."""
+    return DomeReference(rgb, **{**UNIT, **dome}, effects=EFFECTS, accuracy=2e-3, tighten=None)
+
+
+def maps():
+    rng = np.random.default_rng(5)
+    yield "sun and sky", sun_sky_map(64, 128, radius_deg=2.0)[0]
+    noisy = rng.gamma(0.4, size=(64, 128, 3)).astype(np.float32)
+    noisy[12, 70] = 3000.0  # a hot texel
+    yield "gamma noise and a hot texel", noisy
+
+
+@pytest.mark.parametrize("name, rgb", list(maps()), ids=[name for name, _ in maps()])
+@pytest.mark.parametrize("n", [4, 64])
+def test_a_report_on_the_budgets_truth_is_a_fresh_reports_digit_for_digit(name, rgb, n):
+    lights = cut_environment(rgb, n, scale=UNIT["scale"], rotation=UNIT["rotation"]).lights
+    budget = budget_like(rgb)
+    reused = DomeReference(rgb, **UNIT, effects=EFFECTS, reuse=budget)
+    assert reused.sums is budget.sums  # taken up, not made again
+    fresh = DomeReference(rgb, **UNIT, effects=EFFECTS)
+    assert json.dumps(reused.evaluate(lights), sort_keys=True) == json.dumps(fresh.evaluate(lights), sort_keys=True)
+
+
+@pytest.mark.parametrize("name, rgb", list(maps()), ids=[name for name, _ in maps()])
+def test_the_bound_a_report_on_the_budgets_truth_states_holds_against_brute_force(name, rgb):
+    lights = cut_environment(rgb, 64, scale=UNIT["scale"], rotation=UNIT["rotation"]).lights
+    reference = DomeReference(rgb, **UNIT, effects=EFFECTS, reuse=budget_like(rgb))
+    report = reference.evaluate(lights)
+    diffuse, shadow = reference.truths["diffuse"][0], reference.truths["shadow"][0]
+    for effect, truth, exact in (("diffuse", diffuse, brute_irradiance(rgb, diffuse.normals)),
+                                 ("shadow", shadow, brute_shadow(rgb, UNIT["up"]))):
+        bound = report["aggregation"][effect]["bound"]
+        # Tightened to a tenth of the error it reports (the finest bound aside), and true.
+        assert bound <= max(REPORT_SHARE * report[effect]["relRMS"], 1e-5), (effect, bound)
+        # Float32 products in the dense diffuse sums add ~1e-7 on top of what the bound covers.
+        assert relative_rms(truth.irradiance, exact) <= bound + 1e-6, effect
+
+
+def test_the_budgets_truth_is_left_as_it_was_by_a_report_that_takes_it_up():
+    rgb = next(maps())[1]
+    budget = budget_like(rgb)
+    before = {effect: (truths[0].irradiance.copy(), dict(truths[0].aggregation))
+              for effect, truths in budget.truths.items()}
+    lights = cut_environment(rgb, 16, scale=UNIT["scale"], rotation=UNIT["rotation"]).lights
+    report = DomeReference(rgb, **UNIT, effects=EFFECTS, reuse=budget).evaluate(lights)
+    assert report["aggregation"]["diffuse"]["bound"] < before["diffuse"][1]["bound"]  # the report refined further
+    for effect, (irradiance, aggregation) in before.items():
+        assert np.array_equal(budget.truths[effect][0].irradiance, irradiance)
+        assert budget.truths[effect][0].aggregation == aggregation
+
+
+def test_a_truth_of_another_dome_is_not_taken_up():
+    rgb = next(maps())[1]
+    lights = cut_environment(rgb, 16, scale=UNIT["scale"], rotation=UNIT["rotation"]).lights
+    for other in (budget_like(rgb, scale=np.full(3, 2.0)), budget_like(rgb.copy()),
+                  budget_like(rgb, up=np.array([0.0, 0.0, 1.0]))):
+        reference = DomeReference(rgb, **UNIT, effects=EFFECTS, reuse=other)
+        assert reference.sums is not other.sums
+        fresh = DomeReference(rgb, **UNIT, effects=EFFECTS)
+        assert json.dumps(reference.evaluate(lights)) == json.dumps(fresh.evaluate(lights))
+
+
+def test_the_rounds_of_a_refinement_are_the_same_whatever_was_asked_before():
+    # A truth taken up at a looser bound than the one it was made to reads the round a fresh truth stops at.
+    rgb = next(maps())[1]
+    made = DomeReference(rgb, **UNIT, effects=("diffuse",), accuracy=5e-4, tighten=None).truths["diffuse"][0]
+    for accuracy in (1e-2, 2e-3, 5e-4, 2e-4):
+        fresh = DomeReference(rgb, **UNIT, effects=("diffuse",), accuracy=accuracy).truths["diffuse"][0]
+        adopted = made.adopted(accuracy)
+        assert np.array_equal(adopted.irradiance, fresh.irradiance)
+        assert adopted.aggregation == fresh.aggregation and adopted.aggregation["bound"] <= accuracy
+
+
+def test_convert_report_on_the_budgets_truth_is_what_evaluate_says(tmp_path):
+    from usdlightcut.cli.convert import _evaluation
+    from usdlightcut.options import ConvertOptions
+    from usdlightcut.orchestration import convert
+    from usdlightcut.pipeline import evaluate_rig
+
+    stage = os.path.join(SAMPLES, "product_shot", "stage.usda")
+    options = ConvertOptions(output=str(tmp_path / "rig.usda"), cache=False)
+    kept = {}
+    conversion = convert(stage, options, keep=kept)
+    budget = kept["reference"].truths["diffuse"][0]
+    rounds = len(budget._refinement.history)
+    report = _evaluation(stage, conversion, options, None, kept["environment"], kept["reference"])
+    assert len(budget._refinement.history) > rounds  # the report went on from the budget's rounds
+    fresh = evaluate_rig(stage, conversion.output_path, effects=conversion.plan.effects)
+    assert json.dumps(report, sort_keys=True) == json.dumps(fresh, sort_keys=True)
