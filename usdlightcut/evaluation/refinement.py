@@ -23,6 +23,7 @@ from typing import Protocol
 
 import numpy as np
 
+from usdlightcut.core.background import Background
 from usdlightcut.core.irradiance import block_size
 from usdlightcut.evaluation.blocks import BlockSums
 from usdlightcut.evaluation.cells import GRID_CELLS, Cells, grid_cells, quarters
@@ -33,6 +34,11 @@ __all__ = ["SPLIT_SHARE", "CellTruth", "Refinement", "CertifiedTruth"]
 #: this share of the blame (measured on the samples: splitting more per
 #: round makes more cells than the bound needs and costs more in all).
 SPLIT_SHARE = 0.5
+
+#: A round with at least this many pairs of quarters computes their terms in two halves, one in a thread
+#: beside (a second core; a smaller round is not worth a thread). The rounds a report refines through, past
+#: the budget's bound, have millions.
+HALVED_PAIRS = 1 << 18
 
 
 class CellTruth(Protocol):
@@ -159,15 +165,33 @@ class Refinement:
         redone, kept = np.flatnonzero(again), np.flatnonzero(~again)
         self.total -= _summed(np.take(term, redone, axis=0), point[redone], truth.points)
         q_point, q_cell = _handed_down(split, parent, point[redone], cell[redone])
-        q_term = truth.contributions(parts, q_point, q_cell)
+        q_term, q_share = _quarter_terms(truth, parts, q_point, q_cell)
         self.total += _summed(q_term, q_point, truth.points)
-        q_share = truth.shares(parts, q_point, q_cell)
         renumber, blamed = np.cumsum(~split) - 1, np.flatnonzero(q_share > 0)
         self.point = np.concatenate([point[kept], q_point[blamed]])
         self.cell = np.concatenate([renumber[cell[kept]], q_cell[blamed] + int((~split).sum())])
         self.share = np.concatenate([share[kept], q_share[blamed]])
         self.term = np.concatenate([np.take(term, kept, axis=0), np.take(q_term, blamed, axis=0)])
         self.cells = cells.take(~split).joined(parts)
+
+
+def _terms_and_shares(truth: CellTruth, cells: Cells, point: np.ndarray, cell: np.ndarray):
+    return truth.contributions(cells, point, cell), truth.shares(cells, point, cell)
+
+
+def _quarter_terms(truth: CellTruth, parts: Cells, point: np.ndarray, cell: np.ndarray):
+    """
+    The terms and shares of the pairs ``(point, cell)`` of ``parts``: of a
+    round's many pairs in two halves, one beside the other (each pair's
+    term is its own, so the numbers are those of one pass).
+    """
+    if len(point) < HALVED_PAIRS:
+        return _terms_and_shares(truth, parts, point, cell)
+    half = len(point) // 2
+    second = Background(_terms_and_shares, truth, parts, point[half:], cell[half:])
+    first = _terms_and_shares(truth, parts, point[:half], cell[:half])
+    second = second.result()[0]
+    return np.concatenate([first[0], second[0]]), np.concatenate([first[1], second[1]])
 
 
 def _handed_down(split: np.ndarray, parent: np.ndarray, point: np.ndarray, cell: np.ndarray):
