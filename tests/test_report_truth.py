@@ -111,3 +111,34 @@ def test_convert_report_on_the_budgets_truth_is_what_evaluate_says(tmp_path):
     assert len(budget._refinement.history) > rounds  # the report went on from the budget's rounds
     fresh = evaluate_rig(stage, conversion.output_path, effects=conversion.plan.effects)
     assert json.dumps(report, sort_keys=True) == json.dumps(fresh, sort_keys=True)
+
+
+def test_a_warm_report_is_a_lookup_with_the_same_numbers(tmp_path, monkeypatch):
+    from usdlightcut.cache import ArrayCache
+    from usdlightcut.evaluation import refinement
+    from usdlightcut.pipeline import evaluate_rig
+    from usdlightcut.pipeline.evaluate import REPORT_TRUTH
+
+    stage = os.path.join(SAMPLES, "product_shot", "stage.usda")
+    rig = os.path.join(SAMPLES, "product_shot", "stage.lightcut.usda")
+    cache = ArrayCache(str(tmp_path / "cache"))
+    cold = evaluate_rig(stage, rig, effects=EFFECTS, cache=cache)
+    assert json.dumps(cold, sort_keys=True) == json.dumps(evaluate_rig(stage, rig, effects=EFFECTS), sort_keys=True)
+
+    def not_again(*arguments, **keywords):
+        raise AssertionError("a truth refined again, not looked up")
+
+    with monkeypatch.context() as patch:
+        patch.setattr(refinement.Refinement, "__init__", not_again)
+        warm = evaluate_rig(stage, rig, effects=EFFECTS, cache=cache)
+        # Another rig (here: another effect measured) is not the entry's: its truths are made.
+        with pytest.raises(AssertionError, match="refined again"):
+            evaluate_rig(stage, rig, effects=("diffuse",), cache=cache)
+    assert json.dumps(warm, sort_keys=True) == json.dumps(cold, sort_keys=True)
+    # An entry that does not hold the truths asked is recomputed, not trusted.
+    entries = [entry for entry in (tmp_path / "cache").rglob(f"{REPORT_TRUTH}.*") if entry.is_file()]
+    assert len(entries) == 1  # the first report's (the diffuse one failed before it was made)
+    for entry in entries:
+        entry.write_bytes(entry.read_bytes()[: entry.stat().st_size // 2])
+    assert json.dumps(evaluate_rig(stage, rig, effects=EFFECTS, cache=cache), sort_keys=True) == \
+        json.dumps(cold, sort_keys=True)

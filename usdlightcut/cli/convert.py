@@ -17,6 +17,7 @@ from dataclasses import fields
 from time import perf_counter
 
 from usdlightcut.budget import DEFAULT_MAX_N, DEFAULT_TOLERANCE, MAX_AUTO_N
+from usdlightcut.cache import open_cache
 from usdlightcut.cli.arguments import (
     add_cache_flag,
     angle,
@@ -190,12 +191,14 @@ def _evaluation(stage: str, conversion: Conversion, options: ConvertOptions, eff
                 environment, reference=None) -> dict:
     """The evaluator's report on the rig just written: of ``effects``, else of those the scene uses."""
     plan = conversion.plan
+    cache = open_cache(options.cache)  # the truths a report reached: a warm report is a lookup
     return evaluate_rig(
         stage, conversion.output_path, dome=conversion.dome_path,
         effects=effects or plan.effects, glossy_alpha=None if effects else (plan.glossy_alpha or None),
         # the dome read as the conversion read it
         profile=options.profile, bad_texels=options.bad_texels, colorspace=options.colorspace, time=options.time,
         layer=options.layer, environment=environment, reference=reference,
+        cache=cache if cache.enabled else None,
     )
 
 

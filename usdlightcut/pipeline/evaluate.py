@@ -9,6 +9,7 @@ stands for, effect by effect (:mod:`usdlightcut.evaluation`).
 
 from __future__ import annotations
 
+import hashlib
 from dataclasses import replace
 
 import numpy as np
@@ -21,8 +22,9 @@ from usdlightcut.environment import load_environment, texture_hash
 from usdlightcut.errors import BadInputError
 from usdlightcut.evaluation import GLOSSY_ROUGHNESS, DomeReference
 from usdlightcut.pipeline.compose import compose_rig
+from usdlightcut.version import code_digest
 
-__all__ = ["evaluate_rig", "KEPT_DOME_REGIONS"]
+__all__ = ["evaluate_rig", "KEPT_DOME_REGIONS", "REPORT_TRUTH"]
 
 #: Regions of the difference between the source dome and a dome the rig
 #: points at another texture, as lights (a residual's difference is its keys'
@@ -61,6 +63,57 @@ def _kept_dome_difference(rig, environment, bad_texels: str, colorspace: str | N
                              luminance_weights=environment.color_space[1])
 
 
+def _measured(rig, environment, bad_texels: str, colorspace: str | None) -> dict:
+    """What :meth:`DomeReference.evaluate` measures of ``rig``: its lights and the dome's own share beside them."""
+    # Relative to what the dome gave in the source stage.
+    dome_diffuse = rig.dome_diffuse / rig.source_diffuse if rig.source_diffuse > 0 else 0.0
+    dome_specular = rig.dome_specular / rig.source_specular if rig.source_specular > 0 else 0.0
+    lacks = _kept_dome_difference(rig, environment, bad_texels, colorspace)
+    return dict(
+        lights=_divided(rig.diffuse, rig.source_diffuse) + _scaled(lacks, dome_diffuse),
+        specular_lights=_divided(rig.specular, rig.source_specular) + _scaled(lacks, dome_specular),
+        dome_diffuse=dome_diffuse,
+        dome_specular=dome_specular,
+        dome_shadows=rig.profile.dome_lighting != "filtered",
+        dome_lights=len(lacks) if dome_diffuse else 0,
+    )
+
+
+#: The dome cache's kind for the truths a report reached (:func:`evaluate_rig`'s ``cache``).
+REPORT_TRUTH = "report-truth"
+
+
+def _truth_key(environment, dome: dict, measured: dict, bad_texels: str, colorspace: str | None,
+               layer: str | None) -> dict:
+    """
+    What the truths a report reached depend on: the map (the texture's bytes
+    and how they were read), the dome, the effects, the code, and the lights
+    measured (a report refines its truths to the error it measures).
+    """
+    lights = hashlib.sha256()
+    for name in ("lights", "specular_lights"):
+        for light in measured[name]:
+            lights.update(np.asarray([*light.direction, *light.illuminance, light.angle], np.float64).tobytes())
+        lights.update(b"|")
+    others = {name: value for name, value in measured.items() if name not in ("lights", "specular_lights")}
+    return {"texture": environment.digest, "badTexels": bad_texels, "colorspace": colorspace, "layer": layer,
+            "size": list(environment.texture.shape), "lights": lights.hexdigest(),
+            "measure": {name: float(value) for name, value in others.items()}, "effects": list(dome["effects"]),
+            **{name: np.asarray(dome[name], np.float64).ravel().tolist()
+               for name in ("scale", "rotation", "luminance_weights", "up", "glossy_alpha")},
+            "code": code_digest()}
+
+
+def _restored(rgb, dome: dict, saved: dict | None) -> DomeReference | None:
+    """The report's truths from a cache's entry, or None (none, or one of another shape: computed again)."""
+    if saved is None:
+        return None
+    try:
+        return DomeReference(rgb, **dome, saved=saved)
+    except ValueError:
+        return None
+
+
 # One BLAS thread, as in a conversion: the truths' products then round alike whatever the cores, so that a
 # report reusing the budget's truth (made so) and a fresh evaluation give the same digits.
 @threadpool_limits.wrap(limits=1, user_api="blas")
@@ -78,6 +131,7 @@ def evaluate_rig(
     profile: str = "usd",
     environment=None,
     reference: DomeReference | None = None,
+    cache=None,
 ) -> dict:
     """
     Errors of the rig layer ``rig_path`` (any rig: ours or not) against the
@@ -98,6 +152,11 @@ def evaluate_rig(
     budget's, for ``--report``): its certified truths are taken up where
     they are of the same dome (``DomeReference(reuse=…)``), the report's
     numbers the same as without it, their refinement not made again.
+    ``cache``: a :class:`usdlightcut.cache.ArrayCache` that keeps the
+    truths the report reached, by the texture's bytes, how it was read,
+    the dome, the effects, the lights measured and the code: the same rig
+    measured again (a warm ``--report``) costs a lookup, with the same
+    numbers.
 
     Raises
     ------
@@ -115,28 +174,18 @@ def evaluate_rig(
         environment = load_environment(source, bad_texels=bad_texels, colorspace=colorspace, layer=layer)
     if not (np.any(environment.texture.rgb > 0) and np.any(np.asarray(rig.dome_scale) > 0)):
         raise BadInputError(f"{source.path} gives no light: there is nothing to measure a rig against")
-    reference = DomeReference(
-        environment.texture.rgb,
-        scale=rig.dome_scale,
-        rotation=source.rotation,
-        luminance_weights=environment.color_space[1],
-        up=world_up(source.up_axis),
-        effects=effects,
-        glossy_alpha=GLOSSY_ROUGHNESS if glossy_alpha is None else tuple(glossy_alpha),
-        reuse=reference,
-    )
-    # Relative to what the dome gave in the source stage.
-    dome_diffuse = rig.dome_diffuse / rig.source_diffuse if rig.source_diffuse > 0 else 0.0
-    dome_specular = rig.dome_specular / rig.source_specular if rig.source_specular > 0 else 0.0
-    lacks = _kept_dome_difference(rig, environment, bad_texels, colorspace)
-    report = reference.evaluate(
-        _divided(rig.diffuse, rig.source_diffuse) + _scaled(lacks, dome_diffuse),
-        specular_lights=_divided(rig.specular, rig.source_specular) + _scaled(lacks, dome_specular),
-        dome_diffuse=dome_diffuse,
-        dome_specular=dome_specular,
-        dome_shadows=rig.profile.dome_lighting != "filtered",
-        dome_lights=len(lacks) if dome_diffuse else 0,
-    )
+    dome = dict(scale=rig.dome_scale, rotation=source.rotation, luminance_weights=environment.color_space[1],
+                up=world_up(source.up_axis), effects=effects,
+                glossy_alpha=GLOSSY_ROUGHNESS if glossy_alpha is None else tuple(glossy_alpha))
+    measured = _measured(rig, environment, bad_texels, colorspace)
+    key = None if cache is None else _truth_key(environment, dome, measured, bad_texels, colorspace, layer)
+    saved = cache.get(REPORT_TRUTH, key) if key is not None else None
+    truth = _restored(environment.texture.rgb, dome, saved)
+    if truth is None:
+        truth = DomeReference(environment.texture.rgb, **dome, reuse=reference)
+    report = truth.evaluate(measured.pop("lights"), **measured)
+    if key is not None and saved is None:
+        cache.put(REPORT_TRUTH, key, truth.saved())
     report["rig"] = rig.rig_path
     report["dome"] = source.path
     report["profile"] = rig.profile.name
