@@ -142,3 +142,16 @@ def test_a_warm_report_is_a_lookup_with_the_same_numbers(tmp_path, monkeypatch):
         entry.write_bytes(entry.read_bytes()[: entry.stat().st_size // 2])
     assert json.dumps(evaluate_rig(stage, rig, effects=EFFECTS, cache=cache), sort_keys=True) == \
         json.dumps(cold, sort_keys=True)
+
+
+def test_a_budget_with_a_coarser_glossy_truth_still_gives_its_certified_ones():
+    # The budget's glossy truth has a quarter of the blocks (not the report's), its finest block sums the same.
+    rgb = sun_sky_map(32, 64, radius_deg=4.0)[0]
+    everything = ("diffuse", "glossy", "shadow")
+    budget = DomeReference(rgb, **UNIT, effects=everything, accuracy=2e-3, tighten=None, blocks={"glossy": 0.25},
+                           glossy_alpha=(0.3,))
+    lights = cut_environment(rgb, 16, scale=UNIT["scale"], rotation=UNIT["rotation"]).lights
+    reused = DomeReference(rgb, **UNIT, effects=everything, glossy_alpha=(0.3,), reuse=budget)
+    assert reused.sums is budget.sums and reused.truths["glossy"][0] is not budget.truths["glossy"][0]
+    fresh = DomeReference(rgb, **UNIT, effects=everything, glossy_alpha=(0.3,))
+    assert json.dumps(reused.evaluate(lights), sort_keys=True) == json.dumps(fresh.evaluate(lights), sort_keys=True)
