@@ -37,7 +37,7 @@ SPLIT_SHARE = 0.5
 
 #: A round with at least this many pairs of quarters computes their terms in two halves, one in a thread
 #: beside (a second core; a smaller round is not worth a thread). The rounds a report refines through, past
-#: the budget's bound, have millions.
+#: the budget's bound, have 300 000 to 730 000 on the product shot with a 4K sky; the budget's, fewer.
 HALVED_PAIRS = 1 << 18
 
 
@@ -253,7 +253,8 @@ class CertifiedTruth:
         """
         The truth a new one of the same dome and grid refined to
         ``accuracy`` would be, the same numbers, from this one's refinement
-        (shared: its rounds made once; this truth stays as it is).
+        (shared: its rounds made once; this truth stays as it is). The two
+        must not be tightened at once from two threads.
         """
         twin = copy.copy(self)
         twin._at_round = 0
