@@ -8,13 +8,16 @@ from __future__ import annotations
 
 import json
 import os
+import threading
+import time
 
 import numpy as np
 import pytest
 
 from conftest import SAMPLES, sun_sky_map
 from test_certified_truth import brute_irradiance, brute_shadow, relative_rms
-from usdlightcut.core.cut import cut_environment
+from usdlightcut.core.cut import cut_environment, energy_table
+from usdlightcut.cut_cache import DeferredTable
 from usdlightcut.evaluation import DomeReference, REPORT_SHARE
 
 UNIT = dict(scale=np.ones(3), rotation=np.eye(3), up=np.array([0.0, 1.0, 0.0]))
@@ -155,3 +158,49 @@ def test_a_budget_with_a_coarser_glossy_truth_still_gives_its_certified_ones():
     assert reused.sums is budget.sums and reused.truths["glossy"][0] is not budget.truths["glossy"][0]
     fresh = DomeReference(rgb, **UNIT, effects=everything, glossy_alpha=(0.3,))
     assert json.dumps(reused.evaluate(lights), sort_keys=True) == json.dumps(fresh.evaluate(lights), sort_keys=True)
+
+
+def test_a_truth_given_its_energy_as_a_function_reads_it_only_to_measure_a_rig():
+    # The budget starts its truth before the energy table is made: the function is called when a rig is measured.
+    rgb = sun_sky_map(64, 128, radius_deg=2.0)[0]
+    table = energy_table(rgb)
+    asked = []
+
+    def energy():
+        asked.append(True)
+        return table.total
+
+    lazy = DomeReference(rgb, **UNIT, effects=EFFECTS, energy=energy)
+    assert not asked
+    given = DomeReference(rgb, **UNIT, effects=EFFECTS, energy=table.total)
+    lights = cut_environment(rgb, 16, scale=UNIT["scale"], rotation=UNIT["rotation"]).lights
+    assert json.dumps(lazy.evaluate(lights), sort_keys=True) == json.dumps(given.evaluate(lights), sort_keys=True)
+    assert asked == [True]  # once
+    # The table's total is ∫ Y dω: a constant dome of L = 1 gives 4π.
+    assert DomeReference(np.ones((32, 64, 3), np.float32), **UNIT, effects=EFFECTS,
+                         energy=lambda: energy_table(np.ones((32, 64, 3), np.float32)).total).energy \
+        == pytest.approx(4 * np.pi, rel=1e-12)
+
+
+def test_a_deferred_table_read_from_two_threads_at_once_is_made_once():
+    made = []
+    gate = threading.Barrier(2)
+
+    def make():
+        made.append(threading.get_ident())
+        time.sleep(0.05)  # long enough for the other reader to arrive meanwhile
+        return energy_table(np.ones((8, 16, 3), np.float32))
+
+    table = DeferredTable(make)
+    totals = []
+
+    def read():
+        gate.wait()
+        totals.append(table.total)
+
+    readers = [threading.Thread(target=read) for _ in range(2)]
+    for reader in readers:
+        reader.start()
+    for reader in readers:
+        reader.join()
+    assert len(made) == 1 and totals[0] == totals[1] == pytest.approx(4 * np.pi, rel=1e-12)

@@ -23,6 +23,7 @@ table (another N, a budget search) makes it again, when it first needs it
 
 from __future__ import annotations
 
+import threading
 from time import perf_counter
 from typing import Callable
 
@@ -125,6 +126,8 @@ class DeferredTable(SummedAreaTable):
     def __init__(self, make: Callable[[], SummedAreaTable],
                  checked: Callable[[SummedAreaTable], None] = lambda _: None):
         self._make, self._checked, self._table = make, checked, None
+        # The budget's truth (a thread of its own) may read the total while a cut makes the table: made once.
+        self._making = threading.Lock()
 
     @property
     def made(self) -> bool:
@@ -134,7 +137,9 @@ class DeferredTable(SummedAreaTable):
     @property
     def table(self) -> np.ndarray:
         if self._table is None:
-            made = self._make()
-            self._checked(made)
-            self._table = made.table
+            with self._making:
+                if self._table is None:
+                    made = self._make()
+                    self._checked(made)
+                    self._table = made.table
         return self._table

@@ -90,9 +90,13 @@ def _rounded(values) -> list[float]:
     return [float(f"{float(v):.12g}") + 0.0 for v in np.asarray(values, np.float64).ravel()]
 
 
-def budget_truth(rgb, plan: Plan, tolerance: float, cache, key: dict | None, progress: Progress, energy: float,
+def budget_truth(rgb, plan: Plan, tolerance: float, cache, key: dict | None, progress: Progress, energy,
                  **dome) -> tuple[DomeReference | None, str]:
-    """The dome's truth for the effects of ``plan``, from ``cache`` when it holds it; and "hit", "miss" or "off"."""
+    """
+    The dome's truth for the effects of ``plan``, from ``cache`` when it holds it; and "hit", "miss" or "off".
+    ``energy``: the dome's ``∫ Y dω``, or a function giving it when first needed
+    (:class:`~usdlightcut.evaluation.DomeReference`'s ``energy``).
+    """
     if not plan.effects:
         return None, "off"
     options = dict(effects=plan.effects, glossy_alpha=plan.glossy_alpha or GLOSSY_ROUGHNESS, blocks=BUDGET_BLOCKS,
@@ -212,7 +216,10 @@ def _truth_beside_first_rig(search, first: int, rgb, plan: Plan, tolerance: floa
     they are alone (each its own sums, in its own order). Returns the truth
     and its cache state, the seconds it took and those the rig waited for it.
     """
-    energy = search.table.total
+    # The truths need not wait for the energy table (the first rig makes it): only measuring a rig reads its total.
+    def energy() -> float:
+        return search.table.total
+
     with progress.step(f"the dome's truth for {', '.join(plan.effects) or 'nothing seen'}, and {first} lights"):
         pending = Background(budget_truth, rgb, plan, tolerance, cache, key, Progress(enabled=False),
                               energy=energy, **dome)

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import json
 import math
+from typing import Callable
 
 import numpy as np
 
@@ -156,8 +157,9 @@ class DomeReference:
         :data:`FINEST_ACCURACY`); None: the bound stays ``accuracy``'s.
     energy
         The dome's luminance ``∫ Y dω`` when the caller has it in float64
-        already (an energy table's total), instead of another pass over the
-        texels.
+        already (an energy table's total), or a function giving it when a
+        rig is first measured (a table not yet made: the truths need not
+        wait for it), instead of another pass over the texels.
     saved
         What :meth:`saved` gave for the same dome and options (a cache's
         entry): the truths are taken from it instead of computed. Raises
@@ -190,7 +192,7 @@ class DomeReference:
         blocks: float | dict = 1.0,
         saved: dict | None = None,
         tighten: float | None = REPORT_SHARE,
-        energy: float | None = None,
+        energy: float | Callable[[], float] | None = None,
         reuse: "DomeReference | None" = None,
     ):
         unknown = sorted(set(effects) - set(EFFECTS))
@@ -220,8 +222,8 @@ class DomeReference:
                 sums(finest)
             # In float64 from the texels (the energy ratio is checked to 1e-6), beside the truths: only a
             # rig's measure needs it.
-            self._energy = (float(energy), 0.0) if energy is not None else Background(
-                _texel_energy, rgb, scale * self.weights)
+            self._energy = energy if callable(energy) else (float(energy), 0.0) if energy is not None else \
+                Background(_texel_energy, rgb, scale * self.weights)
         else:
             self._energy = (restored.pop("energy"), 0.0)
         dome = Dome(rgb, scale, np.asarray(rotation, np.float64), self.weights, sums,
@@ -244,6 +246,8 @@ class DomeReference:
         """The dome's luminance ``∫ Y dω`` (float64)."""
         if isinstance(self._energy, Background):
             self._energy = self._energy.result()
+        elif callable(self._energy):
+            self._energy = (float(self._energy()), 0.0)
         return self._energy[0]
 
     @property
