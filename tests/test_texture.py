@@ -34,6 +34,16 @@ class TestLayouts:
         assert texture.rgb.dtype == np.float32
         np.testing.assert_allclose(texture.rgb, np.stack(planes, -1), rtol=1e-3)
 
+    @pytest.mark.parametrize("height", [1, 7, 1031])
+    def test_half_converted_in_bands_is_the_plain_cast_bit_for_bit(self, monkeypatch, height):
+        # Every half value (NaN payloads, infinities, subnormals, both zeros), over bands of odd sizes.
+        monkeypatch.setattr(exr, "_CONVERSION_VALUES", 3 * 128)
+        monkeypatch.setattr(exr, "_cores", lambda: 3)
+        values = np.resize(np.arange(1 << 16, dtype=np.uint16), (height, 128, 3)).view(np.float16)
+        converted = exr.as_float32(values)
+        assert converted.dtype == np.float32
+        assert np.array_equal(converted.view(np.uint32), values.astype(np.float32).view(np.uint32))
+
     def test_rgba_drops_alpha(self, tmp_path, planes):
         path = write_exr(tmp_path / "a.exr", {"R": planes[0], "G": planes[1], "B": planes[2], "A": planes[0] * 0})
         np.testing.assert_array_equal(load_texture(path).rgb, np.stack(planes, -1))

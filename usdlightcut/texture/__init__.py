@@ -63,7 +63,8 @@ import numpy as np
 
 from usdlightcut.diagnostics import captured_stderr
 from usdlightcut.errors import BadInputError, require_file
-from usdlightcut.texture.exr import data_and_display_windows, decode_exr, envmap_hint, in_display_window, library_error
+from usdlightcut.texture.exr import (as_float32, data_and_display_windows, decode_exr, envmap_hint, in_display_window,
+                                    library_error)
 from usdlightcut.texture.hygiene import BAD_KINDS, BAD_TEXEL_POLICIES, repair_bad_texels
 from usdlightcut.texture.layers import PREFERRED_LAYERS
 from usdlightcut.texture.oiio import read_with_openimageio
@@ -232,9 +233,8 @@ def load_texture(source: str | bytes, name: str | None = None, *, bad_texels: st
         pixels = in_display_window(pixels, *windows, dtype=np.float32)
     if pixels.shape[0] == 0 or pixels.shape[1] == 0:
         raise BadInputError(f"texture {name!r} has no pixels ({pixels.shape[1]}x{pixels.shape[0]})")
-    if pixels.dtype != np.float32:
-        # Half data decoded as such: one conversion, then fast float32 maths.
-        pixels = pixels.astype(np.float32)
+    # Half data decoded as such: one conversion (on every core), then fast float32 maths.
+    pixels = as_float32(pixels)
     pixels, counts = repair_bad_texels(pixels, bad_texels, name)
     # A luminance channel stands for all three without being copied.
     rgb = np.broadcast_to(pixels, pixels.shape[:2] + (3,))

@@ -20,12 +20,13 @@ import Imath  # shipped with the OpenEXR binding: the legacy API's pixel types
 import numpy as np
 import OpenEXR
 
+from usdlightcut.core.background import each_beside
 from usdlightcut.errors import BadInputError
 from usdlightcut.texture.layers import LUMINANCE_CHROMA, RGB, Layer, choose_layer
 from usdlightcut.texture.yca import decode_yca, defines_rgb_space
 
 __all__ = ["decode_exr", "DecodedExr", "LIBRARY_ERRORS", "library_error", "data_and_display_windows",
-           "in_display_window", "envmap_hint"]
+           "in_display_window", "envmap_hint", "as_float32"]
 
 #: What the OpenEXR binding raises on a file it cannot read: pybind11 turns
 #: OpenEXR's exceptions into RuntimeError (``std::runtime_error`` and Iex's
@@ -57,6 +58,35 @@ def _cores() -> int:
         return len(os.sched_getaffinity(0))
     except AttributeError:  # not Linux
         return os.cpu_count() or 1
+
+
+#: Values per band of a conversion to float32 (fewer: one band, a thread would cost more than it saves).
+_CONVERSION_VALUES = 3 << 20
+
+
+def as_float32(pixels: np.ndarray) -> np.ndarray:
+    """
+    ``pixels`` as float32: half data (decoded as such) converted in bands of
+    rows, one per core up to :data:`MAX_DECODING_THREADS`. Numpy's cast from
+    half costs ~3 ns a value on one core, twice the decode of the file, and
+    lets go of the GIL; a cast rounds each value alone, so the result is
+    ``pixels.astype(np.float32)``'s whatever the cores.
+
+    >>> half = np.array([[[0.5, 65504.0, np.inf]]], np.float16)
+    >>> as_float32(half).dtype, as_float32(half).tolist()
+    (dtype('float32'), [[[0.5, 65504.0, inf]]])
+    """
+    if pixels.dtype == np.float32:
+        return pixels
+    height = len(pixels)
+    bands = max(1, min(_cores(), MAX_DECODING_THREADS, pixels.size // _CONVERSION_VALUES, height))
+    if bands == 1:
+        return pixels.astype(np.float32)
+    converted = np.empty(pixels.shape, np.float32)
+    edges = [height * band // bands for band in range(bands + 1)]
+    each_beside(lambda rows: np.copyto(converted[rows], pixels[rows]),
+                [slice(a, b) for a, b in zip(edges[:-1], edges[1:])])
+    return converted
 
 
 @contextlib.contextmanager
