@@ -128,7 +128,7 @@ def test_every_cell_a_horizon_crosses_holds_its_texels_within_its_share(name, rg
     from usdlightcut.evaluation.directions import sphere_normals
 
     normals = sphere_normals(300)
-    horizons = _Horizons(normals)
+    horizons = _Horizons(normals, WEIGHTS)
     directions, energy = brute_texel_sums(rgb)
     directions, energy = directions.reshape(*rgb.shape[:2], 3), energy.reshape(*rgb.shape[:2], 3)
     cells = grid_cells(rgb, np.ones(3), WEIGHTS, 16)
@@ -142,6 +142,10 @@ def test_every_cell_a_horizon_crosses_holds_its_texels_within_its_share(name, rg
             cosine = normals @ d.T
             exact = np.maximum(cosine, 0.0) @ e
             assert np.all(np.abs(terms - exact) <= shares + 1e-7 * e.sum()), (c, terms, exact, shares)
+            # Never looser than the thinner side's energy, E·sin(δ − |e|), the bound before the chord's.
+            elevation = np.arcsin(np.clip(normals @ level.centre[c], -1.0, 1.0))
+            thinner = np.sin(np.clip(level.radius[c] - np.abs(elevation), 0.0, 0.5 * math.pi))
+            assert np.all(shares <= level.luminance[c] * thinner * (1 + 1e-12) + 1e-300)
             crossed += int(np.sum((cosine > 0).any(axis=1) & (cosine < 0).any(axis=1)))
         # The dense sum with its corrections is the sum of the same terms.
         dense = horizons.all_contributions(level)

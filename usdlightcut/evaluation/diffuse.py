@@ -10,8 +10,10 @@ The diffuse effect: irradiance on every normal
 **Aggregation and its error.** Each block keeps its vector irradiance
 ``M_b = Σ L Δω d``, so ``Σ_b max(0, n·M_b)`` is exact for every block
 wholly above or below the horizon of n; a block the horizon crosses errs by
-at most its energy times ``sin`` of its angular size, which bounds the
-error (``bound``: a worst case, far above the error itself).
+at most the gap between the chord of ``max(0, x)`` over the range of ``n·d``
+in its cap and the term itself (:class:`_Horizons`), at most its energy times
+``sin`` of its angular size, which bounds the error (``bound``: a worst case,
+far above the error itself).
 
 This module knows nothing of USD.
 """
@@ -123,14 +125,24 @@ class _Horizons:
     """
     Irradiance on each normal as a :class:`~usdlightcut.evaluation.cells.CellTruth`:
     a cell's term ``max(0, n·M)`` per channel is exact unless the normal's
-    horizon crosses the cell's cap; then it errs by the smaller of the two
-    sides' sums, at most the luminance times ``sin`` of how deep the cap
-    reaches past the horizon on the side away from its centre.
+    horizon crosses the cell's cap. Then every texel's ``x = n·d`` lies in
+    ``[a, b]``, ``a = sin(e − δ) < 0 < b = sin(e + δ)`` (``e`` the elevation
+    of the cap's centre above the horizon, ``δ`` its radius), and the chord
+    of the convex ``max(0, x)`` over that interval lies above it, while
+    Jensen puts the cell's term below the texels' sum:
+
+        max(0, X) ≤ Σ_t E_t max(0, x_t) ≤ b (X − a E) / (b − a),
+
+    ``E = Σ E_t`` and ``X = n·M = Σ E_t x_t`` the cell's energy and moment
+    along n, per channel. The difference of the two sides is the share: at
+    most ``E · min(−a, b)``, the energy of the thinner side's cap, and
+    smaller the more of the cell's light is on one side.
     """
 
-    def __init__(self, normals: np.ndarray):
+    def __init__(self, normals: np.ndarray, weights: np.ndarray):
         self.normals = normals  #: in the dome's frame
         self.points = len(normals)
+        self.magnitudes = np.abs(np.asarray(weights, np.float64))  # the luminance of the channels' bounds
 
     # np.take, not fancy indexing: the same rows gathered, several times faster for rows of a 2-D array.
     def contributions(self, cells: Cells, point: np.ndarray, cell: np.ndarray) -> np.ndarray:
@@ -139,7 +151,7 @@ class _Horizons:
 
     def shares(self, cells: Cells, point: np.ndarray, cell: np.ndarray) -> np.ndarray:
         cosine = np.einsum("pk,pk->p", np.take(self.normals, point, axis=0), np.take(cells.centre, cell, axis=0))
-        return self._shares(cosine, cells, cell)
+        return self._shares(cosine, cells, point, cell)
 
     def all_contributions(self, cells: Cells) -> np.ndarray:
         return moment_irradiance(self.normals, cells.moment, single=True)
@@ -147,15 +159,23 @@ class _Horizons:
     def all_shares(self, cells: Cells) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         cosine = self.normals @ cells.centre.T
         point, cell = np.nonzero(np.abs(cosine) < np.sin(np.minimum(cells.radius, 0.5 * math.pi)))
-        share = self._shares(cosine[point, cell], cells, cell)
-        return point, cell, share
+        share = self._shares(cosine[point, cell], cells, point, cell)
+        return point[share > 0], cell[share > 0], share[share > 0]
 
-    @staticmethod
-    def _shares(cosine: np.ndarray, cells: Cells, cell: np.ndarray) -> np.ndarray:
-        radius = cells.radius[cell]
-        # How far the cap reaches past the horizon on its far side: radius − |elevation of its centre|.
-        depth = np.maximum(0.0, radius - np.arcsin(np.minimum(np.abs(cosine), 1.0)))
-        return cells.luminance[cell] * np.where(radius < 0.5 * math.pi, np.sin(np.minimum(depth, 0.5 * math.pi)), 1.0)
+    def _shares(self, cosine: np.ndarray, cells: Cells, point: np.ndarray, cell: np.ndarray) -> np.ndarray:
+        radius = np.take(cells.radius, cell)
+        elevation = np.arcsin(np.clip(cosine, -1.0, 1.0))
+        low = np.sin(np.maximum(elevation - radius, -0.5 * math.pi))  # a
+        high = np.sin(np.minimum(elevation + radius, 0.5 * math.pi))  # b
+        crossed = (low < 0.0) & (high > 0.0)
+        energy = np.take(cells.energy, cell, axis=0)
+        along = np.einsum("pk,pck->pc", np.take(self.normals, point, axis=0), np.take(cells.moment, cell, axis=0))
+        span = np.where(crossed, high - low, 1.0)
+        chord = high[:, None] * (along - low[:, None] * energy) / span[:, None]
+        # Never below 0 (rounding), never above the thinner side's energy (what the chord gives exactly).
+        side = np.minimum(-low, high)[:, None] * energy
+        gap = np.clip(chord - np.maximum(along, 0.0), 0.0, side)
+        return np.where(crossed, gap @ self.magnitudes, 0.0)
 
 
 class DiffuseTruth(CertifiedTruth):
@@ -169,7 +189,7 @@ class DiffuseTruth(CertifiedTruth):
     def __init__(self, dome: Dome, fraction: float, saved: dict | None = None):
         self.weights = dome.luminance_weights
         self.normals = sphere_normals(DIFFUSE_NORMALS)
-        self._certify(dome, _Horizons(self.normals @ dome.rotation), saved)  # n·(R m) = (Rᵀn)·m
+        self._certify(dome, _Horizons(self.normals @ dome.rotation, dome.luminance_weights), saved)  # n·(R m) = (Rᵀn)·m
 
     def measure(self, rig: RigLighting, report: dict) -> dict:
         """``diffuse``: the lights' irradiance plus the dome's diffuse share, against the truth."""
