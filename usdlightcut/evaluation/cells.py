@@ -37,7 +37,7 @@ import numpy as np
 from usdlightcut.core.projection.latlong import column_azimuths, row_polar_centres, row_solid_angles
 from usdlightcut.evaluation.blocks import BlockSums
 
-__all__ = ["GRID_CELLS", "PYRAMID_CELLS", "Cells", "grid_cells", "quarters"]
+__all__ = ["GRID_CELLS", "PYRAMID_CELLS", "Cells", "grid_cells", "quarters", "horizon_range", "lit_above"]
 
 #: Cells of the grid every certified truth starts from (one pass over the
 #: texels); :class:`usdlightcut.evaluation.refinement.Refinement` splits them where the truth's bound needs it.
@@ -77,6 +77,37 @@ def _geometry(height: int, width: int, bounds: np.ndarray) -> tuple[np.ndarray, 
             radius = np.maximum(radius, np.arccos(np.clip(cosine, -1.0, 1.0)))
     # A few ulps of arccos rounding, so that a bound is never short of a texel.
     return centre, np.where(radius > 0, radius + 1e-9, 0.0)
+
+
+def horizon_range(cosine: np.ndarray, radius: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """
+    ``(a, b)``: the range of ``n·d`` over a cap of ``radius`` whose centre
+    has ``cosine = n·c`` with a unit n: ``sin(e ∓ δ)``, ``e`` the centre's
+    elevation above n's horizon, clamped at the poles.
+    """
+    elevation = np.arcsin(np.clip(cosine, -1.0, 1.0))
+    return (np.sin(np.maximum(elevation - radius, -0.5 * np.pi)),
+            np.sin(np.minimum(elevation + radius, 0.5 * np.pi)))
+
+
+def lit_above(along: np.ndarray, energy: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
+    """
+    The most a cell's texels can give on one side of a horizon,
+    ``Σ_t E_t max(0, x_t)``, knowing only their energy ``E``, their moment
+    along the normal ``X = Σ E_t x_t`` (``along``, per channel ``(P, 3)``)
+    and the range ``[a, b]`` of ``x_t`` (``low``, ``high``, ``(P,)``, a < 0
+    < b): the chord of the convex ``max(0, x)`` over ``[a, b]`` lies above
+    it, so the sum is at most ``b (X − a E) / (b − a)``; and at most what
+    lies in the thinner side, ``max(0, X) + E·min(−a, b)``. ``max(0, X)`` is
+    the least (Jensen).
+
+    >>> lit_above(np.array([[0.0]]), np.array([[1.0]]), np.array([-1.0]), np.array([1.0]))  # half below, half above
+    array([[0.5]])
+    """
+    span = np.where(high > low, high - low, 1.0)[:, None]
+    chord = high[:, None] * (along - low[:, None] * energy) / span
+    floor = np.maximum(along, 0.0)
+    return np.clip(chord, floor, floor + np.minimum(-low, high)[:, None] * energy)
 
 
 @dataclass

@@ -27,7 +27,7 @@ import numpy as np
 from usdlightcut.core.irradiance import cap_irradiance, moment_irradiance
 from usdlightcut.core.rig import DistantLight
 from usdlightcut.evaluation.blocks import BlockSums, block_moments
-from usdlightcut.evaluation.cells import Cells
+from usdlightcut.evaluation.cells import Cells, horizon_range, lit_above
 from usdlightcut.evaluation.refinement import CertifiedTruth
 from usdlightcut.evaluation.directions import sphere_normals
 from usdlightcut.evaluation.effect import Dome, RigLighting
@@ -163,18 +163,11 @@ class _Horizons:
         return point[share > 0], cell[share > 0], share[share > 0]
 
     def _shares(self, cosine: np.ndarray, cells: Cells, point: np.ndarray, cell: np.ndarray) -> np.ndarray:
-        radius = np.take(cells.radius, cell)
-        elevation = np.arcsin(np.clip(cosine, -1.0, 1.0))
-        low = np.sin(np.maximum(elevation - radius, -0.5 * math.pi))  # a
-        high = np.sin(np.minimum(elevation + radius, 0.5 * math.pi))  # b
+        low, high = horizon_range(cosine, np.take(cells.radius, cell))
         crossed = (low < 0.0) & (high > 0.0)
         energy = np.take(cells.energy, cell, axis=0)
         along = np.einsum("pk,pck->pc", np.take(self.normals, point, axis=0), np.take(cells.moment, cell, axis=0))
-        span = np.where(crossed, high - low, 1.0)
-        chord = high[:, None] * (along - low[:, None] * energy) / span[:, None]
-        # Never below 0 (rounding), never above the thinner side's energy (what the chord gives exactly).
-        side = np.minimum(-low, high)[:, None] * energy
-        gap = np.clip(chord - np.maximum(along, 0.0), 0.0, side)
+        gap = lit_above(along, energy, low, high) - np.maximum(along, 0.0)
         return np.where(crossed, gap @ self.magnitudes, 0.0)
 
 
