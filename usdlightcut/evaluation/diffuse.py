@@ -21,6 +21,7 @@ This module knows nothing of USD.
 from __future__ import annotations
 
 import math
+import threading
 
 import numpy as np
 
@@ -143,11 +144,20 @@ class _Horizons:
         self.normals = normals  #: in the dome's frame
         self.points = len(normals)
         self.magnitudes = np.abs(np.asarray(weights, np.float64))  # the luminance of the channels' bounds
+        # n·M of the last pairs asked, per thread: a round asks for their terms, then for their shares.
+        self._last = threading.local()
 
     # np.take, not fancy indexing: the same rows gathered, several times faster for rows of a 2-D array.
+    def _along(self, cells: Cells, point: np.ndarray, cell: np.ndarray) -> np.ndarray:
+        """``X = n·M`` per pair and channel ``(P, 3)``."""
+        last = getattr(self._last, "pairs", None)
+        if last is None or last[0] is not cells or last[1] is not point or last[2] is not cell:
+            along = np.einsum("pk,pck->pc", np.take(self.normals, point, axis=0), np.take(cells.moment, cell, axis=0))
+            self._last.pairs = last = (cells, point, cell, along)
+        return last[3]
+
     def contributions(self, cells: Cells, point: np.ndarray, cell: np.ndarray) -> np.ndarray:
-        return np.maximum(np.einsum("pk,pck->pc", np.take(self.normals, point, axis=0),
-                                    np.take(cells.moment, cell, axis=0)), 0.0)
+        return np.maximum(self._along(cells, point, cell), 0.0)
 
     def shares(self, cells: Cells, point: np.ndarray, cell: np.ndarray) -> np.ndarray:
         cosine = np.einsum("pk,pk->p", np.take(self.normals, point, axis=0), np.take(cells.centre, cell, axis=0))
@@ -166,7 +176,7 @@ class _Horizons:
         low, high = horizon_range(cosine, np.take(cells.radius, cell))
         crossed = (low < 0.0) & (high > 0.0)
         energy = np.take(cells.energy, cell, axis=0)
-        along = np.einsum("pk,pck->pc", np.take(self.normals, point, axis=0), np.take(cells.moment, cell, axis=0))
+        along = self._along(cells, point, cell)
         gap = lit_above(along, energy, low, high) - np.maximum(along, 0.0)
         return np.where(crossed, gap @ self.magnitudes, 0.0)
 
