@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from conftest import SAMPLES, sun_sky_map
-from test_certified_truth import brute_irradiance, brute_shadow, relative_rms
+from test_certified_truth import brute_irradiance, brute_shadow, maps, relative_rms
 from usdlightcut.core.cut import cut_environment, energy_table
 from usdlightcut.cut_cache import DeferredTable
 from usdlightcut.evaluation import DomeReference, REPORT_SHARE
@@ -27,14 +27,6 @@ EFFECTS = ("diffuse", "shadow")
 def budget_like(rgb, **dome):
     """A truth as the budget makes it: certified to a tenth of a 2 % tolerance, never tightened."""
     return DomeReference(rgb, **{**UNIT, **dome}, effects=EFFECTS, accuracy=2e-3, tighten=None)
-
-
-def maps():
-    rng = np.random.default_rng(5)
-    yield "sun and sky", sun_sky_map(64, 128, radius_deg=2.0)[0]
-    noisy = rng.gamma(0.4, size=(64, 128, 3)).astype(np.float32)
-    noisy[12, 70] = 3000.0  # a hot texel
-    yield "gamma noise and a hot texel", noisy
 
 
 @pytest.mark.parametrize("name, rgb", list(maps()), ids=[name for name, _ in maps()])
