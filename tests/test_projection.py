@@ -139,5 +139,7 @@ class TestRowBlockSums:
         rng = np.random.default_rng(block)
         for height in (block, 3 * block, 3 * block + block // 2 + 1, 515):
             values = rng.normal(size=(height, 7, 3)) * 10.0 ** rng.uniform(-6, 6, size=(height, 1, 1))
+            values[:, :2] = -0.0  # black texels' moments: the sign of zero too
+            values[: height // 2, 2] = 0.0
             want = np.add.reduceat(values, np.arange(0, height, block), axis=0)
-            assert np.array_equal(row_block_sums(values, block), want), height
+            assert row_block_sums(values, block).tobytes() == want.tobytes(), height

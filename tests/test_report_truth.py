@@ -139,6 +139,55 @@ def test_a_warm_report_is_a_lookup_with_the_same_numbers(tmp_path, monkeypatch):
         json.dumps(cold, sort_keys=True)
 
 
+def test_a_kept_entry_the_truths_refuse_is_replaced_by_the_truths_made(tmp_path, monkeypatch):
+    from usdlightcut.cache import ArrayCache
+    from usdlightcut.evaluation import refinement
+    from usdlightcut.pipeline import evaluate as evaluation
+
+    stage = os.path.join(SAMPLES, "product_shot", "stage.usda")
+    rig = os.path.join(SAMPLES, "product_shot", "stage.lightcut.usda")
+    cache, keys, made_key = ArrayCache(str(tmp_path / "cache")), [], evaluation._truth_key
+    monkeypatch.setattr(evaluation, "_truth_key", lambda *arguments: keys.append(made_key(*arguments)) or keys[-1])
+    cold = evaluation.evaluate_rig(stage, rig, effects=EFFECTS, cache=cache)
+    # A well-formed entry that holds no truths (e.g. another version's layout): read back, refused.
+    assert cache.put(evaluation.REPORT_TRUTH, keys[-1], {"energy": np.array([1.0])})
+    again = evaluation.evaluate_rig(stage, rig, effects=EFFECTS, cache=cache)
+
+    def not_again(*arguments, **keywords):
+        raise AssertionError("a truth refined again, not looked up")
+
+    with monkeypatch.context() as patch:  # the refused entry was replaced: the next report is a lookup
+        patch.setattr(refinement.Refinement, "__init__", not_again)
+        warm = evaluation.evaluate_rig(stage, rig, effects=EFFECTS, cache=cache)
+    assert json.dumps(cold, sort_keys=True) == json.dumps(again, sort_keys=True) == json.dumps(warm, sort_keys=True)
+
+
+def test_the_same_bytes_read_as_another_layout_are_another_truth(tmp_path):
+    # A square map is an angular map or a mirrored ball by inputs:texture:format: other latlong maps, other truths.
+    from pxr import Usd, UsdLux
+
+    from conftest import make_dome_stage, write_rgb_exr
+    from usdlightcut import convert
+    from usdlightcut.cache import ArrayCache
+    from usdlightcut.pipeline import evaluate_rig
+
+    texture = write_rgb_exr(tmp_path / "square.exr", np.random.default_rng(3).gamma(0.5, size=(64, 64, 3)).astype(
+        np.float32))
+    stages = {}
+    for layout in ("angular", "mirroredBall"):
+        stages[layout] = make_dome_stage(tmp_path, "square.exr", name=f"{layout}.usda")
+        stage = Usd.Stage.Open(stages[layout])
+        UsdLux.DomeLight(stage.GetPrimAtPath("/World/Sky")).CreateTextureFormatAttr(layout)
+        stage.GetRootLayer().Save()
+    rig = str(tmp_path / "rig.usda")
+    convert(stages["angular"], n=8, output=rig, cache=False)
+    cache = ArrayCache(str(tmp_path / "cache"))
+    for layout, stage in stages.items():
+        kept = evaluate_rig(stage, rig, effects=EFFECTS, cache=cache)
+        assert json.dumps(kept, sort_keys=True) == json.dumps(evaluate_rig(stage, rig, effects=EFFECTS),
+                                                              sort_keys=True), layout
+
+
 def test_a_budget_with_a_coarser_glossy_truth_still_gives_its_certified_ones():
     # The budget's glossy truth has a quarter of the blocks (not the report's), its finest block sums the same.
     rgb = sun_sky_map(32, 64, radius_deg=4.0)[0]

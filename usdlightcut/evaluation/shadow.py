@@ -18,6 +18,7 @@ This module knows nothing of USD.
 from __future__ import annotations
 
 import math
+import threading
 
 import numpy as np
 
@@ -109,7 +110,9 @@ class _Silhouettes:
         self.cone = np.arcsin(np.minimum(1.0, 1.0 / distance))  # the unit sphere's angular radius
         self.up = up @ rotation
         self.points = len(points)
-        self._last: tuple | None = None  # the last pairs' terms: contributions and shares ask for the same pairs
+        # The last pairs' terms, per thread (a round's pairs come in two halves on two threads):
+        # contributions and shares ask for the same pairs.
+        self._last = threading.local()
         self._pairs: tuple | None = None
 
     def _terms(self, cells: Cells, point: np.ndarray, cell: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -174,9 +177,9 @@ class _Silhouettes:
         return 0.5 * (low + high), 0.5 * (high - low) @ self.weights
 
     def _remembered(self, cells: Cells, point: np.ndarray, cell: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        last = self._last
+        last = getattr(self._last, "pairs", None)
         if last is None or last[0] is not cells or last[1] is not point or last[2] is not cell:
-            self._last = last = (cells, point, cell, self._terms(cells, point, cell))
+            self._last.pairs = last = (cells, point, cell, self._terms(cells, point, cell))
         return last[3]
 
     def contributions(self, cells: Cells, point: np.ndarray, cell: np.ndarray) -> np.ndarray:

@@ -96,8 +96,9 @@ def _truth_key(environment, dome: dict, measured: dict, bad_texels: str, colorsp
             lights.update(np.asarray([*light.direction, *light.illuminance, light.angle], np.float64).tobytes())
         lights.update(b"|")
     others = {name: value for name, value in measured.items() if name not in ("lights", "specular_lights")}
+    # The layout too: the same bytes read as another layout (inputs:texture:format) are another latlong map.
     return {"texture": environment.digest, "badTexels": bad_texels, "colorspace": colorspace, "layer": layer,
-            "size": list(environment.texture.shape), "lights": lights.hexdigest(),
+            "layout": environment.layout, "size": list(environment.texture.shape), "lights": lights.hexdigest(),
             "measure": {name: float(value) for name, value in others.items()}, "effects": list(dome["effects"]),
             **{name: np.asarray(dome[name], np.float64).ravel().tolist()
                for name in ("scale", "rotation", "luminance_weights", "up", "glossy_alpha")},
@@ -180,11 +181,10 @@ def evaluate_rig(
     measured = _measured(rig, environment, bad_texels, colorspace)
     key = None if cache is None else _truth_key(environment, dome, measured, bad_texels, colorspace, layer)
     saved = cache.get(REPORT_TRUTH, key) if key is not None else None
-    truth = _restored(environment.texture.rgb, dome, saved)
-    if truth is None:
-        truth = DomeReference(environment.texture.rgb, **dome, reuse=reference)
+    restored = _restored(environment.texture.rgb, dome, saved)
+    truth = restored if restored is not None else DomeReference(environment.texture.rgb, **dome, reuse=reference)
     report = truth.evaluate(measured.pop("lights"), **measured)
-    if key is not None and saved is None:
+    if key is not None and restored is None:  # none kept, or one refused: the truths made here replace it
         cache.put(REPORT_TRUTH, key, truth.saved())
     report["rig"] = rig.rig_path
     report["dome"] = source.path

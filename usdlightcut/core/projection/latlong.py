@@ -278,6 +278,10 @@ def block_sums(rgb: np.ndarray, row_weights: np.ndarray, block: int, *,
 #: The most rows after a block's first that :func:`row_block_sums` adds as one leaf of numpy's pairwise sum.
 _PAIRWISE_LEAF = 128
 
+#: What numpy's pairwise sum of a block's rows after the first starts from: −0.0 (the exact identity, which keeps
+#: the sum of −0.0s negative) in numpy 2, as a two-row reduceat of −0.0s tells.
+_TAIL_START = -0.0 if np.signbit(np.add.reduceat(np.full((2, 1), -0.0), [0], axis=0)[0, 0]) else 0.0
+
 
 def row_block_sums(values: np.ndarray, block: int) -> np.ndarray:
     """
@@ -301,7 +305,7 @@ def row_block_sums(values: np.ndarray, block: int) -> np.ndarray:
     rest = blocks[:, 1:]
     count = block - 1
     if count < 8:
-        tail = np.zeros_like(blocks[:, 0])
+        tail = np.full_like(blocks[:, 0], _TAIL_START)
         for row in range(count):
             tail += rest[:, row]
     else:
