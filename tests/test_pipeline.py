@@ -13,7 +13,7 @@ from filelock import FileLock
 from pxr import Sdf, Usd, UsdGeom, UsdLux
 
 from usdlightcut import BadInputError, check_rig, convert, publish
-from usdlightcut.pipeline.diff import diff_rigs, read_rig
+from usdlightcut.pipeline.diff import diff_rigs, read_rig, read_rigs
 from usdlightcut.usd.schema import LIGHT_API, RIG_API, is_registered, schema_directory
 
 from conftest import SAMPLES, make_dome_stage, write_rgb_exr
@@ -329,6 +329,21 @@ class TestPyblish:
 
 
 class TestDiff:
+    def test_rigs_read_together_are_each_read_alone_and_fail_in_order(self, courtyard, tmp_path):
+        rig = courtyard.replace("stage.usda", "stage.lightcut.usda")
+        other = os.path.join(SAMPLES, "sunset", "stage.lightcut.usda")
+        together = read_rigs(rig, other, rig)
+        for lights, alone in zip(together, (read_rig(rig), read_rig(other), read_rig(rig))):
+            assert [(l.name, l.direction.tolist(), l.illuminance.tolist(), l.angle) for l in lights] == \
+                [(l.name, l.direction.tolist(), l.illuminance.tolist(), l.angle) for l in alone]
+        missing, plain = str(tmp_path / "missing.usda"), str(tmp_path / "plain.usda")
+        Usd.Stage.CreateNew(plain).Save()
+        # The first bad layer's error, as reading them one after the other gives.
+        with pytest.raises(BadInputError, match="cannot open rig layer .*missing"):
+            read_rigs(rig, missing, plain)
+        with pytest.raises(BadInputError, match="plain.usda.* is not a usdlightcut rig"):
+            read_rigs(plain, missing)
+
     def test_against_itself_is_clean(self, cli, courtyard):
         rig = courtyard.replace("stage.usda", "stage.lightcut.usda")
         process = cli("diff", rig, rig)

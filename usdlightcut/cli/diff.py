@@ -8,7 +8,7 @@ from usdlightcut.cli.arguments import add_json_flag, non_negative_float
 from usdlightcut.cli.formatting import json_text
 from usdlightcut.cli.running import Command, print_out
 from usdlightcut.errors import EXIT_BAD_INPUT, EXIT_DIFF_INTERNAL, EXIT_DIFFERENT, EXIT_OK
-from usdlightcut.pipeline.diff import DEFAULT_ATOL_DEG, DEFAULT_RTOL, diff_rigs, read_rig
+from usdlightcut.pipeline.diff import DEFAULT_ATOL_DEG, DEFAULT_RTOL, diff_rigs, read_rigs
 
 __all__ = ["COMMAND"]
 
@@ -24,8 +24,7 @@ def _add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _diff(arguments: argparse.Namespace) -> int:
-    result = diff_rigs(read_rig(arguments.old), read_rig(arguments.new),
-                       rtol=arguments.rtol, atol_deg=arguments.atol_deg)
+    result = diff_rigs(*read_rigs(arguments.old, arguments.new), rtol=arguments.rtol, atol_deg=arguments.atol_deg)
     print_out(json_text(result.report()) if arguments.json else result.summary())
     return EXIT_OK if result.within_tolerance else EXIT_DIFFERENT
 

@@ -6,7 +6,8 @@ Semantic diff of two rig layers
 
 -   :func:`read_rig`: the DistantLights of a rig layer (composed alone, the
     selected variant if it has levels of detail), directions in the frame
-    the rig is authored in (the dome's parent).
+    the rig is authored in (the dome's parent); :func:`read_rigs` of several,
+    each opened beside the others' reading.
 -   :func:`diff_rigs`: lights matched either by name (then the rest by
     nearest direction,
     :func:`~usdlightcut.pipeline.diff_matching.greedy_nearest_pairs`: one
@@ -35,6 +36,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from pxr import Tf, Usd
 
+from usdlightcut.core.background import Background
 from usdlightcut.core.colour import BT709_LUMINANCE
 from usdlightcut.core.rig import DistantLight, Region
 from usdlightcut.errors import BadInputError
@@ -42,7 +44,7 @@ from usdlightcut.evaluation import lights_irradiance, sphere_normals
 from usdlightcut.pipeline.diff_matching import angles_deg, greedy_nearest_pairs
 from usdlightcut.usd.rig_reader import read_distant_lights
 
-__all__ = ["RigLight", "RigDiff", "read_rig", "diff_rigs", "best_rotation", "greedy_nearest_pairs", "DEFAULT_RTOL",
+__all__ = ["RigLight", "RigDiff", "read_rig", "read_rigs", "diff_rigs", "best_rotation", "greedy_nearest_pairs", "DEFAULT_RTOL",
            "DEFAULT_ATOL_DEG"]
 
 DEFAULT_RTOL = 1e-6
@@ -76,6 +78,22 @@ def read_rig(path: str) -> list[RigLight]:
     BadInputError
         The layer cannot be opened or is not a usdlightcut rig.
     """
+    return _lights_of(_opened_rig(path))
+
+
+def read_rigs(*paths: str) -> list[list[RigLight]]:
+    """
+    :func:`read_rig` of each of ``paths``, the layers after the first opened
+    beside the first's reading (USD's parser lets go of the GIL; the lights
+    are then read one rig after the other). Its errors are those of reading
+    them in order: the first bad layer's.
+    """
+    later = [Background(_opened_rig, path) for path in paths[1:]]
+    rigs = [read_rig(paths[0])] if paths else []
+    return rigs + [_lights_of(pending.result()[0]) for pending in later]
+
+
+def _opened_rig(path: str) -> Usd.Stage:
     try:
         stage = Usd.Stage.Open(path)
     except Tf.ErrorException:
@@ -84,6 +102,10 @@ def read_rig(path: str) -> list[RigLight]:
         raise BadInputError(f"cannot open rig layer {path!r}")
     if "usdlightcut" not in dict(stage.GetRootLayer().customLayerData):
         raise BadInputError(f"{path!r} is not a usdlightcut rig layer")
+    return stage
+
+
+def _lights_of(stage: Usd.Stage) -> list[RigLight]:
     return [RigLight(read.name, read.light.direction, read.light.illuminance, read.light.angle)
             for read in read_distant_lights(stage)]
 
