@@ -429,6 +429,24 @@ class TestClosedStreams:
         assert subprocess.run(["bash", "-c", bad], timeout=120).returncode == 2
 
 
+def test_a_diff_whose_first_layer_is_bad_exits_2_while_the_second_is_still_parsed(tmp_path):
+    # diff opens the second layer in a thread: a process that exited meanwhile aborted (SIGABRT, 9 runs in 10).
+    plain, big = str(tmp_path / "plain.usda"), str(tmp_path / "big.usda")
+    Sdf.Layer.CreateNew(plain).Save()
+    layer = Sdf.Layer.CreateNew(big)
+    layer.customLayerData = {"usdlightcut": {"version": "0"}}
+    scope = Sdf.PrimSpec(layer, "Rig", Sdf.SpecifierDef, "Scope")
+    for index in range(4000):  # ~0.1 s of parsing
+        light = Sdf.PrimSpec(scope, f"light_{index:04d}", Sdf.SpecifierDef, "DistantLight")
+        Sdf.AttributeSpec(light, "inputs:intensity", Sdf.ValueTypeNames.Float).default = 1.0 + index
+    layer.Save()
+    for _ in range(3):
+        process = subprocess.run([sys.executable, "-m", "usdlightcut", "diff", plain, big], capture_output=True,
+                                 text=True, timeout=120)
+        assert process.returncode == 2, (process.returncode, process.stderr)
+        assert process.stderr.count("\n") == 1 and "is not a usdlightcut rig" in process.stderr
+
+
 def test_class_09_a_rig_light_with_a_nan_colour_temperature_is_one_line(tmp_path):
     # The same class on the reading side: evaluate and diff read rigs through usd-core's blackbody too.
     write_rgb_exr(tmp_path / "sky.exr", np.ones((8, 16, 3), np.float32))

@@ -25,7 +25,10 @@ class Background:
     ``function(*arguments, **keywords)`` run in a thread of its own, and
     :meth:`result` ``(its value, its seconds)``, or its exception raised
     here. A daemon: a conversion that fails or is interrupted meanwhile
-    exits without waiting for it.
+    exits without waiting for it — which numpy's work survives, but not
+    USD's: a process that exits while USD parses in another thread aborts,
+    so such work is waited for on every path
+    (:func:`usdlightcut.pipeline.diff.read_rigs`).
 
     >>> value, seconds = Background(sum, [1, 2, 3]).result()
     >>> value, seconds >= 0

@@ -89,7 +89,16 @@ def read_rigs(*paths: str) -> list[list[RigLight]]:
     them in order: the first bad layer's.
     """
     later = [Background(_opened_rig, path) for path in paths[1:]]
-    rigs = [read_rig(paths[0])] if paths else []
+    try:
+        rigs = [read_rig(paths[0])] if paths else []
+    except BaseException:
+        # Waited for: a process that exits while USD parses in another thread aborts (SIGABRT).
+        for pending in later:
+            try:
+                pending.result()
+            except BaseException:  # the first layer's error is the one said
+                pass
+        raise
     return rigs + [_lights_of(pending.result()[0]) for pending in later]
 
 
