@@ -91,15 +91,14 @@ def read_rigs(*paths: str) -> list[list[RigLight]]:
     later = [Background(_opened_rig, path) for path in paths[1:]]
     try:
         rigs = [read_rig(paths[0])] if paths else []
-    except BaseException:
-        # Waited for: a process that exits while USD parses in another thread aborts (SIGABRT).
+        return rigs + [_lights_of(pending.result()[0]) for pending in later]
+    finally:
+        # Every one waited for, whichever fails: a process that exits while USD parses in another thread aborts.
         for pending in later:
             try:
                 pending.result()
-            except BaseException:  # the first layer's error is the one said
+            except BaseException:  # the first bad layer's error is the one said
                 pass
-        raise
-    return rigs + [_lights_of(pending.result()[0]) for pending in later]
 
 
 def _opened_rig(path: str) -> Usd.Stage:
