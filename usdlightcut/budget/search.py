@@ -106,12 +106,10 @@ def budget_truth(rgb, plan: Plan, tolerance: float, cache, key: dict | None, pro
         "accuracy": _rounded([options["accuracy"]]), "up": _rounded(dome["up"]), "size": list(rgb.shape),
         **{name: _rounded(dome[name]) for name in ("scale", "rotation", "luminance_weights")},
     }
-    saved = cache.get("truth", entry) if entry is not None else None
-    if saved is not None:
-        try:
-            return DomeReference(rgb, **dome, **options, saved=saved), "hit"
-        except ValueError:
-            pass  # an entry of another shape than the truth asked: computed again below
+    restored = DomeReference.restored(rgb, cache.get("truth", entry) if entry is not None else None, **dome,
+                                      **options)
+    if restored is not None:
+        return restored, "hit"
     with progress.step(f"the dome's truth for {', '.join(plan.effects)}"):
         reference = DomeReference(rgb, **dome, **options, energy=energy)
     if entry is not None:

@@ -255,6 +255,20 @@ class DomeReference:
         """Each effect's truth's own error (its ``aggregation``), as refined so far."""
         return {effect: truths[0].aggregation for effect, truths in self.truths.items()}
 
+    @classmethod
+    def restored(cls, rgb: np.ndarray, saved: dict | None, **options) -> "DomeReference | None":
+        """
+        The reference a cache's entry ``saved`` holds (:meth:`saved`) for
+        ``rgb`` and ``options``, or None when there is none or it does not
+        hold these truths: such an entry is made again, never trusted.
+        """
+        if saved is None:
+            return None
+        try:
+            return cls(rgb, **options, saved=saved)
+        except ValueError:
+            return None
+
     def saved(self) -> dict[str, np.ndarray]:
         """
         Every truth's result as named numeric arrays (a cache's entry; its

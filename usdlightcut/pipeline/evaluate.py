@@ -105,16 +105,6 @@ def _truth_key(environment, dome: dict, measured: dict, bad_texels: str, colorsp
             "code": code_digest()}
 
 
-def _restored(rgb, dome: dict, saved: dict | None) -> DomeReference | None:
-    """The report's truths from a cache's entry, or None (none, or one of another shape: computed again)."""
-    if saved is None:
-        return None
-    try:
-        return DomeReference(rgb, **dome, saved=saved)
-    except ValueError:
-        return None
-
-
 # One BLAS thread, as in a conversion: the truths' products then round alike whatever the cores, so that a
 # report reusing the budget's truth (made so) and a fresh evaluation give the same digits.
 @threadpool_limits.wrap(limits=1, user_api="blas")
@@ -180,8 +170,8 @@ def evaluate_rig(
                 glossy_alpha=GLOSSY_ROUGHNESS if glossy_alpha is None else tuple(glossy_alpha))
     measured = _measured(rig, environment, bad_texels, colorspace)
     key = None if cache is None else _truth_key(environment, dome, measured, bad_texels, colorspace, layer)
-    saved = cache.get(REPORT_TRUTH, key) if key is not None else None
-    restored = _restored(environment.texture.rgb, dome, saved)
+    restored = DomeReference.restored(environment.texture.rgb, cache.get(REPORT_TRUTH, key) if key is not None
+                                      else None, **dome)
     truth = restored if restored is not None else DomeReference(environment.texture.rgb, **dome, reuse=reference)
     report = truth.evaluate(measured.pop("lights"), **measured)
     if key is not None and restored is None:  # none kept, or one refused: the truths made here replace it

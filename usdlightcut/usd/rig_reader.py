@@ -78,14 +78,10 @@ _INPUTS = (("inputs:angle", 0.53), ("inputs:intensity", 1.0), ("inputs:exposure"
            ("inputs:normalize", False), ("inputs:diffuse", 1.0), ("inputs:specular", 1.0))
 
 
-def _inputs(prim: Usd.Prim, time: Usd.TimeCode, inputs=_INPUTS) -> list:
-    """The values of ``inputs`` at ``time``, read by name on the prim (the schema's getters cost as much again)."""
+def _inputs(prim: Usd.Prim, time: Usd.TimeCode) -> list:
+    """The values of :data:`_INPUTS` at ``time``, read by name on the prim (the schema's getters cost as much again)."""
     attribute = prim.GetAttribute
-    values = []
-    for name, fallback in inputs:
-        value = attribute(name).Get(time)
-        values.append(fallback if value is None else value)
-    return values
+    return [value_at(attribute(name), time, fallback) for name, fallback in _INPUTS]
 
 
 def _illuminance(prim: Usd.Prim, angle: float, time: Usd.TimeCode, inputs: list) -> list[float]:
@@ -95,8 +91,7 @@ def _illuminance(prim: Usd.Prim, angle: float, time: Usd.TimeCode, inputs: list)
     # Indexed: iterating a Gf vector costs ten times as much.
     rgb = [value * float(color[0]), value * float(color[1]), value * float(color[2])]
     if temperature_on:
-        (kelvin,) = _inputs(prim, time, (("inputs:colorTemperature", 6500.0),))
-        kelvin = float(kelvin)
+        kelvin = float(value_at(prim.GetAttribute("inputs:colorTemperature"), time, 6500.0))
         if not math.isfinite(kelvin):  # usd-core's blackbody crashes the process on NaN
             raise BadInputError(f"{prim.GetPath()}: inputs:colorTemperature is {kelvin}; it must be finite")
         rgb = [channel * float(factor) for channel, factor in zip(rgb, blackbody_rgb(kelvin))]
