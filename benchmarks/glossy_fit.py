@@ -2,20 +2,25 @@
 Does the default method keep glossy? Issue 19's acceptance, map by map.
 
     python benchmarks/glossy_fit.py [--samples courtyard,studio,...] [--n 16,32,64,128,256]
-        [--save RUN.json] [--baseline RUN.json] [--out TABLE.md] [--truths DIR]
+        [--held-out] [--save RUN.json] [--baseline RUN.json] [--out TABLE.md] [--truths DIR]
 
 For each map (the three shared HDRIs and the synthetic samples, latlong in
-the dome frame: scale 1, no rotation, BT.709 luminance) and each N, three
-rigs: ``debevec2005`` (median cut), ``variance2009`` (Viriyothai & Debevec's
-variance cut) and the default method (``cut_environment``'s default), each
-measured by one :class:`usdlightcut.evaluation.DomeReference` of the map
-(diffuse; glossy at GGX α = 0.2 and 0.5 with the evaluator's
-``samplingError``). Acceptance (issue 19), per map × N:
+the dome frame: scale 1, no rotation, BT.709 luminance; ``--held-out``: the
+maps of :data:`HELD_OUT` instead) and each N, four rigs: ``debevec2005``
+(median cut), ``variance2009`` (Viriyothai & Debevec's variance cut), the
+default method where no glossy is kept (``plain fit``: a diffuse scene's,
+today's rig before issue 19) and the default as a scene whose lights carry
+glossy gets it (``default``: glossy kept at the bar's α, as ``--keep-glossy``
+does for a bare dome), each measured by one
+:class:`usdlightcut.evaluation.DomeReference` of the map (diffuse; glossy at
+GGX α = 0.2 and 0.5 with the evaluator's ``samplingError``). Acceptance
+(issue 19), per map × N:
 
 -   glossy: the default's relRMS at α = 0.2 and at 0.5 is at most
     min(debevec2005, variance2009) + the default's stated sampling error;
--   diffuse: with ``--baseline`` (a ``--save`` of the code before the
-    change), the default's diffuse relRMS at most 1.1 × the baseline's.
+-   diffuse: the default's relRMS at most 1.1 × the plain fit's (with
+    ``--baseline``, a ``--save`` of the code before the change: its
+    default's).
 
 ``--truths DIR`` keeps each map's truth (``DomeReference.saved``) there for
 the next run (the truths do not depend on the rigs; the diffuse one is
@@ -36,10 +41,14 @@ import numpy as np
 from usdlightcut import cut_environment
 from usdlightcut.core.colour import BT709_LUMINANCE
 from usdlightcut.core.cut import energy_table
+from usdlightcut.core.glossy_rows import GLOSSY_BAR_ALPHA
 from usdlightcut.core.sampling import sample_regions
 from usdlightcut.evaluation import DomeReference
 from usdlightcut.evaluation.reference import FINEST_ACCURACY
 from usdlightcut.texture import load_texture
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_cut import synthetic_map  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 MAPS = {
@@ -49,17 +58,27 @@ MAPS = {
     "sun_sky": str(ROOT / "samples/sun_sky/sun_sky.exr"),
     "softbox_studio": str(ROOT / "samples/softbox_studio/softbox_studio.exr"),
 }
+#: Maps the rule was not designed on (``--held-out``): the shared HDRIs turned about the pole by a fraction of a
+#: turn off every grid (all their regions differ), and bench_cut's synthetic sun, sky and noisy ground.
+HELD_OUT = {"courtyard-turn0.37": ("courtyard", 0.37), "studio-turn0.23": ("studio", 0.23),
+            "sunset-turn0.61": ("sunset", 0.61), "synthetic": (None, 0.0)}
 NS = (16, 32, 64, 128, 256)
 ALPHAS = (0.2, 0.5)
-METHODS = ("debevec2005", "variance2009", "default")
+#: "plain fit": the default method where no glossy is kept (a diffuse scene), today's rig before issue 19.
+METHODS = ("debevec2005", "variance2009", "plain fit", "default")
 #: The default's diffuse relRMS may grow by this factor over the baseline's.
 DIFFUSE_SLACK = 1.10
 FRAME = dict(scale=np.ones(3), rotation=np.eye(3), luminance_weights=BT709_LUMINANCE, up=np.array([0.0, 1.0, 0.0]))
 
 
 def rig(rgb: np.ndarray, n: int, method: str, kept: dict) -> list:
-    """The lights of ``method`` at ``n`` (the fit's targets kept across N, as a budget's search keeps them)."""
+    """
+    The lights of ``method`` at ``n`` (the fit's targets kept across N, as a budget's search keeps them);
+    the default as a conversion of a bare dome makes it: glossy kept at the bar's roughnesses.
+    """
     if method == "default":
+        return cut_environment(rgb, n, fit_targets=kept, keep_glossy=GLOSSY_BAR_ALPHA).lights
+    if method == "plain fit":
         return cut_environment(rgb, n, fit_targets=kept).lights
     if method == "variance2009":
         table = energy_table(rgb)
@@ -82,9 +101,20 @@ def reference(name: str, rgb: np.ndarray, truths: Path | None) -> DomeReference:
     return result
 
 
+def load_map(name: str) -> np.ndarray:
+    """A map of :data:`MAPS` or :data:`HELD_OUT`, latlong in the dome frame."""
+    if name in MAPS:
+        return load_texture(MAPS[name]).rgb
+    source, turn = HELD_OUT[name]
+    if source is None:
+        return synthetic_map(1024)
+    rgb = load_texture(MAPS[source]).rgb
+    return np.ascontiguousarray(np.roll(rgb, int(turn * rgb.shape[1]) + 1, axis=1))
+
+
 def measure(name: str, ns, truths: Path | None) -> dict:
     """``{(method, n): {"diffuse", "glossy 0.2", "se 0.2", …, "seconds"}}`` of one map."""
-    rgb = load_texture(MAPS[name]).rgb
+    rgb = load_map(name)
     truth = reference(name, rgb, truths)
     rows, kept = {}, {}
     for n in ns:
@@ -112,12 +142,10 @@ def verdicts(rows: dict, n: int, baseline: dict | None) -> tuple[list[bool], str
         checks.append(ok)
         if not ok:
             failures.append(f"α={alpha:g} {100 * mine[key]:.2f} > {100 * best:.2f}+{100 * mine[f'se {alpha:g}']:.2f}")
-    if baseline is not None:
-        before = baseline[f"default {n}"]["diffuse"]
-        ok = mine["diffuse"] <= DIFFUSE_SLACK * before
-        checks.append(ok)
-        if not ok:
-            failures.append(f"diffuse {100 * mine['diffuse']:.3f} > 1.1×{100 * before:.3f}")
+    before = (baseline[f"default {n}"] if baseline is not None else rows[f"plain fit {n}"])["diffuse"]
+    checks.append(mine["diffuse"] <= DIFFUSE_SLACK * before)
+    if not checks[-1]:
+        failures.append(f"diffuse {100 * mine['diffuse']:.3f} > 1.1×{100 * before:.3f}")
     return checks, "; ".join(failures)
 
 
@@ -151,8 +179,9 @@ def main(argv=None) -> int:
     parser.add_argument("--baseline", type=Path)
     parser.add_argument("--out", type=Path)
     parser.add_argument("--truths", type=Path)
+    parser.add_argument("--held-out", action="store_true", help="the maps of HELD_OUT instead of --samples")
     args = parser.parse_args(argv)
-    names, ns = args.samples.split(","), [int(n) for n in args.n.split(",")]
+    names, ns = (list(HELD_OUT) if args.held_out else args.samples.split(",")), [int(n) for n in args.n.split(",")]
     baseline = json.loads(args.baseline.read_text()) if args.baseline else {}
     results, lines, met, cases = {}, [], 0, 0
     for name in names:

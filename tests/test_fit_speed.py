@@ -13,7 +13,8 @@ import pytest
 from usdlightcut import cut_environment
 from usdlightcut.core.colour import BT709_LUMINANCE
 from usdlightcut.core.cut import energy_table
-from usdlightcut.core.fit import GROUP_LIGHTS, _project_to_simplex, refit_environment
+from usdlightcut.core.fit import GROUP_LIGHTS, refit_environment
+from usdlightcut.core.simplex_fit import project_to_simplex
 from usdlightcut.core.irradiance import (
     DomeTargets, block_size, cap_irradiance, fit_normals, grouped_moment_irradiance, moment_irradiance,
 )
@@ -209,9 +210,9 @@ class TestFit:
     def test_simplex_projection_of_each_column(self):
         rng = np.random.default_rng(4)
         values, totals = rng.normal(size=(50, 3)), np.array([2.0, 0.0, 0.5])
-        projected = _project_to_simplex(values, totals)
+        projected = project_to_simplex(values, totals)
         assert np.all(projected >= 0) and np.allclose(projected.sum(axis=0), totals)
         for channel in (0, 2):  # the nearest point: no other point of the simplex is closer
-            other = _project_to_simplex(rng.normal(size=(50, 1)), totals[channel:channel + 1])[:, 0]
+            other = project_to_simplex(rng.normal(size=(50, 1)), totals[channel:channel + 1])[:, 0]
             nearest = np.linalg.norm(values[:, channel] - projected[:, channel])
             assert nearest <= np.linalg.norm(values[:, channel] - other)

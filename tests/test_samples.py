@@ -10,6 +10,7 @@ import pytest
 
 from usdlightcut import convert
 from usdlightcut.pipeline.diff import diff_rigs, read_rig
+from usdlightcut.pipeline.provenance import read_provenance
 
 from conftest import REFEREE, REPO, SAMPLE_NAMES, SAMPLES
 
@@ -110,10 +111,12 @@ def test_outside_referee_on_golden_rigs(name, golden_referee):
     # The referee reads Σ E⊥ / ∫ L dω (luminance). A normalize = true cone of half-angle θ emits E⊥·2/(1 + cos θ):
     # the rig's lights emit the dome's energy, so the referee's energy times (what they emit / Σ E⊥) is 1 —
     # for rigs of more than 16 lights (E⊥ = W, cones ≤ 7.245°) to the float32 rounding of the layer and ≤ 0.1 %
-    # of excess, for the soft rule's wide cones (≤ 16 lights) exactly, its Σ E⊥ then less than 1 by design.
+    # of excess, for the soft rule's wide cones (≤ 16 lights, or any N where the lights keep glossy) exactly,
+    # its Σ E⊥ then less than 1 by design.
     luminance = [float(np.asarray(light.illuminance) @ BT709) for light in rig]
     emission = [y * 2.0 / (1.0 + math.cos(math.radians(light.angle) / 2.0)) for y, light in zip(luminance, rig)]
-    if len(rig) > 16:
+    recorded = read_provenance(os.path.join(folder, "stage.lightcut.usda"))
+    if len(rig) > 16 and "keptGlossy" not in recorded:
         assert abs(report["energy"] - 1.0) < 1e-6
     else:
         assert abs(report["energy"] * sum(emission) / sum(luminance) - 1.0) < 1e-6 and report["energy"] < 1.0

@@ -75,6 +75,7 @@ class ConvertOptions:
     cache: bool = True
     keys: int | None = None
     residual_texture: str | None = None
+    keep_glossy: bool = False
 
     @classmethod
     def names(cls) -> tuple[str, ...]:

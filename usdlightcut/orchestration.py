@@ -133,18 +133,20 @@ def _environment(dome: DomeSource, options: ConvertOptions, warnings: list[str],
 
 
 def _cut_maker(dome: DomeSource, environment: Environment, options: ConvertOptions, table: SummedAreaTable,
-               cache: ArrayCache):
+               cache: ArrayCache, keep_glossy: tuple[float, ...] = ()):
     """The one cut of this dome at any N (budget, fixed N, LOD variants), kept in the dome cache: of the map the
-    regions are cut from (``environment.cut_map``), each light at its region's exact centroid, regions in texels."""
+    regions are cut from (``environment.cut_map``), each light at its region's exact centroid, regions in texels;
+    its fitted lights no worse on glossy at ``keep_glossy`` (the plan's) than the plain cuts'."""
     weights = environment.color_space[1]
 
     def cut(n: int, **hints) -> CutResult:
         scale, rotation = dome.radiance_scale, dome.rotation
         return environment.exact_centroids(cut_environment(
             environment.cut_map, n, scale=scale, rotation=rotation, method=options.method, angle=options.angle,
-            table=table, luminance_weights=weights, **hints), weights, scale, rotation)
+            table=table, luminance_weights=weights, keep_glossy=keep_glossy, **hints), weights, scale, rotation)
 
-    cached = cached_cuts(cut, cache, _cache_key(dome, environment, options), scale=dome.radiance_scale,
+    key = {**_cache_key(dome, environment, options), "keepGlossy": list(keep_glossy)}
+    cached = cached_cuts(cut, cache, key, scale=dome.radiance_scale,
                          rotation=dome.rotation, luminance_weights=weights, size=(*environment.texture.shape, 3))
     return lambda n, **hints: in_texture_texels(cached(n, **hints), environment.cut_factor)
 
@@ -206,7 +208,14 @@ def _budget_record(options: ConvertOptions, budget: dict | None, plan: Plan, dom
                        "toleranceMet": bool(budget["met"])})
     if budget is not None or dome_mode_rule == "auto":
         record["budget"] = plan.signature()
+    if kept := _kept_glossy(options, plan):
+        record["keptGlossy"] = ",".join(f"{alpha:g}" for alpha in kept)
     return record
+
+
+def _kept_glossy(options: ConvertOptions, plan: Plan) -> tuple[float, ...]:
+    """The GGX α the fitted lights keep glossy at (none for a method without the fit)."""
+    return plan.kept_glossy(options.keep_glossy) if method_named(options.method).refit else ()
 
 
 # One BLAS thread for the whole conversion: the order of every sum, hence the
@@ -262,7 +271,7 @@ def convert(stage_path: str, options: ConvertOptions | None = None, *, progress:
     if keep is not None:
         keep["environment"] = environment
     weights = environment.color_space[1]
-    cut_at = _cut_maker(dome, environment, options, table, cache)
+    cut_at = _cut_maker(dome, environment, options, table, cache, _kept_glossy(options, plan))
     result, budget, residual, plan, options = _rig(stage_path, options, read, environment, table, cut_at,
                                                    dome_mode_rule, outputs, timings, progress, cache, keep)
     if budget is not None and not budget["met"]:

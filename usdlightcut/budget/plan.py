@@ -15,6 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from usdlightcut.core.effects import EFFECTS, NEAR_MIRROR, rounded_roughness
+from usdlightcut.core.glossy_rows import GLOSSY_BAR_ALPHA
 
 __all__ = ["HYBRID_ROUGHNESS", "Plan", "plan_effects"]
 
@@ -33,6 +34,33 @@ class Plan:
     lights_carry: tuple[str, ...] = ()  #: what the lights carry, as words
     dome_carries: tuple[str, ...] = ()  #: what the dome keeps, as words
     warnings: tuple[str, ...] = ()
+    any_asset: bool = False  #: no lit geometry was seen: the rig is for any asset
+
+    def kept_glossy(self, asked: bool = False) -> tuple[float, ...]:
+        """
+        GGX α at which the fitted lights must reflect no worse than the
+        plain cuts' (:mod:`usdlightcut.core.glossy_keeping`): the scene's
+        glossy lobes where the lights carry them; when ``asked``
+        (``--keep-glossy``) for a rig without them, those of
+        :data:`~usdlightcut.core.glossy_rows.GLOSSY_BAR_ALPHA`; none where
+        the dome keeps the specular light.
+
+        Examples
+        --------
+        >>> Plan("replace", "", ("diffuse", "glossy"), (0.8,)).kept_glossy()
+        (0.64,)
+        >>> Plan("replace", "", ("diffuse", "shadow"), any_asset=True).kept_glossy()
+        ()
+        >>> Plan("replace", "", ("diffuse", "shadow"), any_asset=True).kept_glossy(asked=True)
+        (0.2, 0.5)
+        >>> Plan("hybrid", "", ("diffuse",)).kept_glossy(asked=True)
+        ()
+        """
+        if self.dome_mode in ("hybrid", "residual"):
+            return ()
+        if "glossy" in self.effects:
+            return self.glossy_alpha
+        return GLOSSY_BAR_ALPHA if asked else ()
 
     @property
     def glossy_alpha(self) -> tuple[float, ...]:
@@ -85,7 +113,7 @@ def plan_effects(scene, dome_mode: str | None = None, *, multipliers: bool = Tru
             return Plan("deactivate", "the renderer ignores a dome's inputs:diffuse and inputs:specular: only "
                         "deactivating it takes its light away (and its background; no hybrid mode there)",
                         plan.effects, plan.glossy_roughness, plan.lights_carry, plan.dome_carries,
-                        plan.warnings)
+                        plan.warnings, plan.any_asset)
     if scene is None or not scene.surfaces:
         what = "the scene could not be read" if scene is None else "no lit geometry (a lighting publish?)"
         mode = dome_mode or "replace"
@@ -93,7 +121,7 @@ def plan_effects(scene, dome_mode: str | None = None, *, multipliers: bool = Tru
                   if dome_mode is None else f"--dome-mode {dome_mode}")
         return Plan(mode, reason, ("diffuse", "shadow"), (),
                     ("diffuse", "shadows"), _dome_keeps(mode, background=False),
-                    tuple(warnings) + _mode_warnings(mode, False))
+                    tuple(warnings) + _mode_warnings(mode, False), any_asset=True)
     # The threshold on the materials' own roughness, not the rounded one of the report.
     looks = [look for look in scene.surfaces if getattr(look, "kind", None) == "glossy"]
     raw = [look.roughness for look in looks] if looks else list(scene.glossy_roughness)

@@ -74,6 +74,10 @@ def _add_light_arguments(group) -> None:
     group.add_argument("--method", choices=list(METHODS), default=DEFAULT_METHOD,
                        help=f"how the lights are made (default {DEFAULT_METHOD}; "
                        "debevec2005 is the plain median cut)")
+    group.add_argument("--keep-glossy", action="store_true",
+                       help="fit the lights no worse on glossy than the plain cuts even where the scene's lights "
+                       "carry no glossy (a bare dome: GGX roughness 0.2 and 0.5); done by default where they do. "
+                       "Wide regions then get wide cones at every N (see docs/accuracy.md#glossy)")
 
 
 def _add_rig_arguments(group) -> None:

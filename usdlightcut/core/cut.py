@@ -26,6 +26,7 @@ from usdlightcut.core.colour import BT709_LUMINANCE
 from usdlightcut.core.background import Background
 from usdlightcut.core.fit import MIN_TEXELS_PER_LIGHT, refit_environment
 from usdlightcut.core.fit_targets import prepare_fit_targets
+from usdlightcut.core.glossy_keeping import glossy_kept_lights
 from usdlightcut.core.lights import SOFT_SHADOW_MAX_N, emitted_energy, lights_from_regions
 from usdlightcut.core.methods import DEFAULT_METHOD, method_named
 from usdlightcut.core.projection.latlong import row_solid_angles
@@ -97,6 +98,30 @@ def in_texture_texels(result: CutResult, factor: int) -> CutResult:
                    lights=[replace(light, region=texture_region(light.region, factor)) for light in result.lights])
 
 
+def _fitted_lights(rgb, n, table, lights, regions, scale, luminance_weights, memo, *, angle, keep_glossy, soft):
+    """
+    The fitted lights and their regions: the irradiance fit of the cut's
+    ``lights``, or with ``keep_glossy`` the glossy-keeping one (its own
+    regions); a light the fit gave no energy would cost render time and add
+    nothing, so it is left out.
+    """
+    if keep_glossy:
+        lights, regions, _ = glossy_kept_lights(rgb, n, table=table, scale=scale, luminance_weights=luminance_weights,
+                                                alphas=keep_glossy, memo=memo, angle=angle, median=(regions, lights),
+                                                soft=soft)
+    else:
+        lights = refit_environment(rgb, lights, scale=scale, luminance_weights=luminance_weights, targets=memo,
+                                   soft=soft)
+    return [light for light in lights if np.any(light.illuminance > 0)], regions
+
+
+def _checked_count_and_angle(n: int, angle: float | None) -> None:
+    if n < 1:
+        raise BadInputError(f"-n must be at least 1, got {n}")
+    if angle is not None and not (0.0 <= angle <= 180.0):
+        raise BadInputError(f"--angle must be between 0 and 180 degrees, got {angle}")
+
+
 def _checked_scale(scale) -> np.ndarray:
     scale = np.ones(3) if scale is None else np.asarray(scale, np.float64)
     if np.any(scale < 0) or not np.all(np.isfinite(scale)):
@@ -144,18 +169,25 @@ def checked_map(rgb: np.ndarray) -> None:
                             "(radiance is finite and >= 0)")
 
 
-def _targets_beside(rgb: np.ndarray, n: int, refit: bool, fit_targets: dict | None, scale, luminance_weights):
+def _fitted(rgb: np.ndarray, n: int) -> bool:
+    """Whether a refitting method fits ``n`` lights to this map (:func:`usdlightcut.core.fit.refit_environment`)."""
+    return rgb.shape[0] * rgb.shape[1] >= MIN_TEXELS_PER_LIGHT * n
+
+
+def _targets_beside(rgb: np.ndarray, n: int, refit: bool, fit_targets: dict | None, scale, luminance_weights,
+                    keep_glossy: tuple[float, ...] = ()):
     """
-    The fit's targets depend on the map alone: for a map the fit will fit,
+    The fit's targets (and the dome's glossy on its samples, for
+    ``keep_glossy``) depend on the map alone: for a map the fit will fit,
     made in a :class:`~usdlightcut.core.background.Background` beside the
     table, the cut and the statistics, into ``fit_targets`` (a new dict if
     None). Returns that dict and the work to wait for (None: nothing made).
     """
-    if not refit or rgb.shape[0] * rgb.shape[1] < MIN_TEXELS_PER_LIGHT * n:
+    if not refit or not _fitted(rgb, n):
         return fit_targets, None
     fit_targets = {} if fit_targets is None else fit_targets
     return fit_targets, Background(prepare_fit_targets, rgb, n, fit_targets, scale=scale,
-                                   luminance_weights=luminance_weights)
+                                   luminance_weights=luminance_weights, keep_glossy=keep_glossy)
 
 
 # One BLAS thread for the whole cut, the fit's targets made beside it included: a
@@ -175,6 +207,7 @@ def cut_environment(
     regions: list[Region] | None = None,
     fit_targets: dict | None = None,
     soft: bool | None = None,
+    keep_glossy: tuple[float, ...] = (),
 ) -> CutResult:
     """
     Cut a latlong environment into ``n`` regions and make their lights.
@@ -198,7 +231,11 @@ def cut_environment(
     fit_targets
         What the cut (region statistics) and the fit (targets) keep across calls, keyed by map, scale, weights.
     soft
-        The soft or hard rule (:mod:`usdlightcut.core.lights`); None: soft for ``n`` ≤ ``SOFT_SHADOW_MAX_N``.
+        The soft or hard rule (:mod:`usdlightcut.core.lights`); None: soft for ``n`` ≤ ``SOFT_SHADOW_MAX_N``
+        (at every N when glossy is kept).
+    keep_glossy
+        GGX α at which a refitting method's lights reflect no worse than the plain cuts' (lights that carry
+        specular light: :mod:`usdlightcut.core.glossy_keeping`).
 
     Examples
     --------
@@ -206,24 +243,19 @@ def cut_environment(
     >>> len(result.lights), round(result.energy_captured, 12)
     (8, 1.0)
     """
-    if n < 1:
-        raise BadInputError(f"-n must be at least 1, got {n}")
-    if angle is not None and not (0.0 <= angle <= 180.0):
-        raise BadInputError(f"--angle must be between 0 and 180 degrees, got {angle}")
+    _checked_count_and_angle(n, angle)
     scale, timings = _checked_scale(scale), {}
-    soft = n <= SOFT_SHADOW_MAX_N if soft is None else bool(soft)
-
     spec = method_named(method)
-    fit_targets, prepared = _targets_beside(rgb, n, spec.refit, fit_targets, scale, luminance_weights)
+    keep_glossy = tuple(keep_glossy) if spec.refit and _fitted(rgb, n) else ()
+    kept_soft, soft = (True, n <= SOFT_SHADOW_MAX_N) if soft is None else (bool(soft), bool(soft))
+    fit_targets, prepared = _targets_beside(rgb, n, spec.refit, fit_targets, scale, luminance_weights, keep_glossy)
     start = perf_counter()
     sat = energy_table(rgb, scale, luminance_weights) if table is None else table
     total_energy = sat.total  # a table made when first read is made here, in its own step's time
     timings["energy table"] = perf_counter() - start
     start = perf_counter()
-    if regions is None:
-        regions = sample_regions(sat, n, spec.sampler)
+    regions = sample_regions(sat, n, spec.sampler) if regions is None else regions
     timings["cut"] = perf_counter() - start
-
     start = perf_counter()
     lights = lights_from_regions(rgb, regions, scale=scale, luminance_weights=luminance_weights, angle=angle,
                                  memo=fit_targets, soft=soft)
@@ -232,10 +264,8 @@ def cut_environment(
         start = perf_counter()
         if prepared is not None:
             prepared.result()
-        lights = refit_environment(rgb, lights, scale=scale, luminance_weights=luminance_weights, targets=fit_targets,
-                                   soft=soft)
-        # A light the fit gave no energy would cost render time and add nothing.
-        lights = [light for light in lights if np.any(light.illuminance > 0)]
+        rules = dict(angle=angle, keep_glossy=keep_glossy, soft=kept_soft if keep_glossy else soft)
+        lights, regions = _fitted_lights(rgb, n, sat, lights, regions, scale, luminance_weights, fit_targets, **rules)
         timings["irradiance fit"] = perf_counter() - start
     if rotation is not None:
         lights = [rotated(light, rotation) for light in lights]

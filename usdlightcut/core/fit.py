@@ -69,8 +69,10 @@ from usdlightcut.core.irradiance import (
     irradiance_target,
 )
 from usdlightcut.core.fit_targets import fit_target_size
+from usdlightcut.core.fit_terms import FitTerms, GlossyGoal, Prior
 from usdlightcut.core.lights import facing_fraction
 from usdlightcut.core.rig import DistantLight
+from usdlightcut.core.simplex_fit import fit_weights
 
 # OpenBLAS's threads make the small dense solves ~10× slower on a busy
 # machine, and one thread keeps the sums' order, hence the result, fixed.
@@ -93,9 +95,6 @@ MIN_TEXELS_PER_LIGHT = 64
 #: 15 lose 4 % of the accuracy on average at N = 96–256).
 _ITERATIONS = 20
 _RELATIVE_GAIN = 1e-6
-
-#: Accelerated projected-gradient steps of the (convex) weight fit.
-_WEIGHT_ITERATIONS = 150
 
 #: The horizon row's weight h, × √K/4 for K normals (1: an error δ·W above the horizon costs what δ of a
 #: mean irradiance, W/4 for a constant dome, does on every normal). At N = 16, 0.05–0.2 match the courtyard's
@@ -149,20 +148,22 @@ def _kernel(cosines, cones, horizon):
     return kernel, slope
 
 
-def _step(normals, wanted, total, directions, logits, cones, cap, damping: _Damping, horizon: float):
+def _step(normals, wanted, total, directions, logits, cones, cap, damping: _Damping, horizon: float,
+          terms: FitTerms | None = None):
     """
     One Levenberg–Marquardt step on ``Σ_k (Σ_i w_i c_i(n_k·d_i) − wanted_k)²``
     with ``w = total · softmax(logits)``, over the logits and the directions
     (two tangent offsets per light, renormalised); ``cap`` is :func:`_kernel`
     at ``directions`` (``(N, K)``: each light's row contiguous). Returns the
     new ``(directions, logits, cap, relative gain)``, or None when no damping
-    below 1e8 lowers the cost.
+    below 1e8 lowers the cost. ``terms`` (:mod:`usdlightcut.core.fit_terms`)
+    adds a prior's and glossy rows' cost, normal equations and gradient.
     """
     kernel, slope = cap
     count = len(directions)
     w = _softmax(logits, total)
     residual = wanted - w @ kernel
-    cost = float(residual @ residual)
+    cost = float(residual @ residual) + (terms.cost(directions, w) if terms else 0.0)
     if cost == 0.0:
         return None
     # ∂model/∂s_j = w_j (c_j − model/W);  ∂model/∂(d_j + a t) / ∂a = w_j c'_j (n·t).
@@ -176,14 +177,19 @@ def _step(normals, wanted, total, directions, logits, cones, cap, damping: _Damp
     jacobian[2 * count :] = weighted_slope * (second @ normals.T)
     normal_matrix = np.asarray(jacobian @ jacobian.T, np.float64)
     gradient = np.asarray(jacobian @ residual.astype(jacobian.dtype), np.float64)
+    if terms:
+        terms.add_to(normal_matrix, gradient, directions, w, frames, total)
     diagonal = np.diag(np.diag(normal_matrix) + 1e-12 * np.trace(normal_matrix) / len(normal_matrix))
     while damping.value < 1e8:
         step = np.linalg.solve(normal_matrix + damping.value * diagonal, gradient)
         trial = directions + step[count : 2 * count, None] * first + step[2 * count :, None] * second
         trial /= np.linalg.norm(trial, axis=1, keepdims=True)
         trial_cap = _kernel(trial @ normals.T, cones, horizon)
-        trial_residual = wanted - _softmax(logits + step[:count], total) @ trial_cap[0]
+        trial_weights = _softmax(logits + step[:count], total)
+        trial_residual = wanted - trial_weights @ trial_cap[0]
         trial_cost = float(trial_residual @ trial_residual)
+        if terms:
+            trial_cost += terms.cost(trial, trial_weights)
         if trial_cost < cost:
             predicted = float(step @ (damping.value * (diagonal @ step) + gradient))
             damping.accepted((cost - trial_cost) / predicted if predicted > 0 else 0.0)
@@ -192,15 +198,20 @@ def _step(normals, wanted, total, directions, logits, cones, cap, damping: _Damp
     return None
 
 
-def _fit(normals, wanted, total, directions, start, cones, horizon) -> tuple[np.ndarray, np.ndarray]:
-    """The fitted directions and luminances: together, or by blocks of nearby lights."""
+
+def _fit(normals, wanted, total, directions, start, cones, horizon,
+         terms: FitTerms | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The fitted directions and luminances: together, or by blocks of nearby lights (no glossy rows then)."""
     logits = np.log(np.maximum(start, total * 1e-12))
     if len(directions) > GROUP_LIGHTS:
-        return _fit_by_blocks(normals, wanted, total, directions, _softmax(logits, total), cones, horizon)
+        if terms is not None and terms.glossy is not None:
+            raise ValueError(f"glossy rows are fitted with at most {GROUP_LIGHTS} lights")
+        return _fit_by_blocks(normals, wanted, total, directions, _softmax(logits, total), cones, horizon,
+                              terms.prior if terms is not None else None)
     cap = _kernel(directions @ normals.T, cones, horizon)
     damping, small_gains = _Damping(), 0
     for _ in range(_ITERATIONS):
-        step = _step(normals, wanted, total, directions, logits, cones, cap, damping, horizon)
+        step = _step(normals, wanted, total, directions, logits, cones, cap, damping, horizon, terms)
         if step is None:
             break
         directions, logits, cap, gain = step
@@ -210,7 +221,8 @@ def _fit(normals, wanted, total, directions, start, cones, horizon) -> tuple[np.
     return directions, _softmax(logits, total)
 
 
-def _fit_by_blocks(normals, wanted, total, directions, w, cones, horizon) -> tuple[np.ndarray, np.ndarray]:
+def _fit_by_blocks(normals, wanted, total, directions, w, cones, horizon,
+                   prior: Prior | None = None) -> tuple[np.ndarray, np.ndarray]:
     """
     Block coordinate descent: each sweep, one step on each block of nearby
     lights (its share of the energy kept), the others' irradiance held. The
@@ -231,13 +243,15 @@ def _fit_by_blocks(normals, wanted, total, directions, w, cones, horizon) -> tup
         where = np.argsort(order)[here]
         directions, w, cones, order = directions[where], w[where], cones[where], here
         kernel, slope = kernel[where], slope[where]
+        prior = prior.taken(where) if prior is not None else None
         bounds = np.cumsum([0] + [len(group) for group in groups])
         model, moved = w @ kernel, False
         for a, b, damping in zip(bounds[:-1], bounds[1:], dampings[sweep % 2]):
             share = float(w[a:b].sum())
             others = model - w[a:b] @ kernel[a:b]
+            terms = FitTerms(prior.part(slice(a, b), share)) if prior is not None else None
             step = _step(normals, wanted - others, share, directions[a:b], np.log(np.maximum(w[a:b], share * 1e-12)),
-                         cones[a:b], (kernel[a:b], slope[a:b]), damping, horizon) if share > 0 else None
+                         cones[a:b], (kernel[a:b], slope[a:b]), damping, horizon, terms) if share > 0 else None
             if step is not None:
                 directions[a:b], logits, (kernel[a:b], slope[a:b]), _ = step
                 w[a:b] = _softmax(logits, share)
@@ -252,51 +266,9 @@ def _fit_by_blocks(normals, wanted, total, directions, w, cones, horizon) -> tup
 _TURN = np.array([[0.36, 0.48, -0.8], [-0.8, 0.6, 0.0], [0.48, 0.64, 0.6]])
 
 
-def _project_to_simplex(values: np.ndarray, totals: np.ndarray) -> np.ndarray:
-    """
-    Nearest point of ``{w ≥ 0, Σ w = total}`` to each column of ``values``
-    (Duchi et al. 2008, fig. 1); a column of total 0 is 0.
-    """
-    if not np.all(np.isfinite(values)):
-        return np.full_like(values, np.nan)  # refit_lights then keeps the median cut's lights
-    ordered = -np.sort(-values, axis=0)
-    excess = np.cumsum(ordered, axis=0) - totals
-    # ordered_j > excess_j / j holds for j = 1 … ρ and no further (ρ ≥ 1: a column of total 0 projects to 0).
-    rho = np.maximum(np.count_nonzero(ordered * np.arange(1, len(values) + 1)[:, None] > excess, axis=0), 1)
-    projected = np.maximum(values - excess[rho - 1, np.arange(values.shape[1])] / rho, 0.0)
-    return projected if np.all(totals > 0) else np.where(totals > 0, projected, 0.0)
-
-
-def _fit_weights(kernel: np.ndarray, wanted: np.ndarray, totals: np.ndarray, start: np.ndarray) -> np.ndarray:
-    """
-    ``argmin ‖kernel·w − wanted‖²`` over ``w ≥ 0, Σ w = totals`` for each column
-    (channel), convex: accelerated projected gradient (FISTA, Beck & Teboulle
-    2009) from ``start``, through the Gram matrix (O(N²) an iteration).
-    """
-    if kernel.shape[1] == 1:
-        return np.where(totals > 0, totals, 0.0)[None, :]
-    gram, moment = kernel.T @ kernel, kernel.T @ wanted
-    # Lipschitz constant of the gradient: ‖kernel‖₂² = ‖gram‖₂, by power iteration.
-    vector = np.full(len(gram), 1.0 / math.sqrt(len(gram)))
-    for _ in range(30):
-        image = gram @ vector
-        norm = float(np.linalg.norm(image))
-        if norm == 0.0:
-            return _project_to_simplex(start, totals)
-        vector = image / norm
-    step = 1.0 / (1.01 * norm)
-    w = _project_to_simplex(start, totals)
-    momentum_point, t = w.copy(), 1.0
-    for _ in range(_WEIGHT_ITERATIONS):
-        following = _project_to_simplex(momentum_point - step * (gram @ momentum_point - moment), totals)
-        t_next = 0.5 * (1.0 + math.sqrt(1.0 + 4.0 * t * t))
-        momentum_point = following + ((t - 1.0) / t_next) * (following - w)
-        w, t = following, t_next
-    return w
-
-
 def refit_lights(
-    lights: list[DistantLight], target: IrradianceTarget, *, move: bool = True, soft: bool = False
+    lights: list[DistantLight], target: IrradianceTarget, *, move: bool = True, soft: bool = False,
+    prior: float = 0.0, glossy: GlossyGoal | None = None,
 ) -> list[DistantLight]:
     """
     Lights with emitted energies and directions fitted to ``target``, in the
@@ -344,10 +316,11 @@ def refit_lights(
         channels = np.vstack([channels, horizon * np.asarray(target.above, np.float64)])
     start_luminance = emitted @ weights
     energy = emitted.sum(axis=0)
+    terms = FitTerms.of(prior, glossy, directions, start_luminance, half_angle, facing, channels @ weights)
     with threadpool_limits(limits=1, user_api="blas"):
         if move:
             directions, luminance = _fit(normals, channels @ weights, float(weights @ energy), directions,
-                                         start_luminance, cones, horizon)
+                                         start_luminance, cones, horizon, terms)
             with np.errstate(invalid="ignore", divide="ignore"):
                 chroma = np.where(start_luminance[:, None] > 0, emitted / start_luminance[:, None], 1.0)
             start = chroma * luminance[:, None]
@@ -356,7 +329,9 @@ def refit_lights(
         kernel = cap_irradiance(normals @ directions.T, half_angle) * facing
         if horizon:
             kernel[-1] = horizon * cap_fraction_above(directions[:, 1], half_angle)
-        fitted = _fit_weights(kernel, channels, energy, start)
+        if terms is not None:
+            kernel, channels = terms.weight_rows(kernel, channels, directions, emitted)
+        fitted = fit_weights(kernel, channels, energy, start)
     if not (np.all(np.isfinite(fitted)) and np.all(np.isfinite(directions))):
         return list(lights)  # a numerical failure must not cost the rig: keep the median cut's
     captured = float((fitted @ weights).sum())
@@ -364,6 +339,7 @@ def refit_lights(
     return [replace(light, direction=directions[i], illuminance=illuminance[i],
                     energy_fraction=float(fitted[i] @ weights) / captured if captured > 0 else 0.0)
             for i, light in enumerate(lights)]
+
 
 
 def refit_environment(rgb: np.ndarray, lights: list[DistantLight], *, scale: np.ndarray,

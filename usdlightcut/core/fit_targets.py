@@ -7,6 +7,8 @@ The targets of the irradiance fit, by rig size
 -   :func:`prepare_fit_targets`: that target made ahead, into the dict the
     fit is given: it depends on the map alone, so a cut can make it beside
     its regions (:func:`usdlightcut.core.cut.cut_environment`).
+-   :func:`dome_glossy_sample`: the dome's glossy on the glossy-keeping
+    fit's samples (:mod:`usdlightcut.core.glossy_keeping`), made once a dome.
 
 This module knows nothing of USD.
 """
@@ -15,9 +17,20 @@ from __future__ import annotations
 
 import numpy as np
 
+from usdlightcut.core.glossy_rows import GlossySample, dome_glossy
 from usdlightcut.core.irradiance import FIT_NORMALS, TARGET_CELLS, DomeTargets
+from usdlightcut.core.lights import SOFT_SHADOW_MAX_N
 
-__all__ = ["fit_target_size", "prepare_fit_targets"]
+__all__ = ["fit_target_size", "prepare_fit_targets", "dome_glossy_sample", "FIT_SAMPLE_NORMALS",
+           "CHECK_SAMPLE_NORMALS", "GLOSSY_BLOCKS"]
+
+#: Normals of the glossy-keeping fit's sample (× 3 views); of its separate check sample at N ≤ 16.
+FIT_SAMPLE_NORMALS = 256
+CHECK_SAMPLE_NORMALS = 300
+
+#: Blocks of the dome's glossy on the samples: the evaluator's resolution (at 8 192 the target's own error,
+#: ~0.05 %, was as large as the errors compared at N = 64–128).
+GLOSSY_BLOCKS = 1 << 15
 
 
 def fit_target_size(count: int) -> tuple[int, int]:
@@ -34,10 +47,30 @@ def fit_target_size(count: int) -> tuple[int, int]:
 
 
 def prepare_fit_targets(rgb: np.ndarray, count: int, targets: dict, *, scale: np.ndarray,
-                        luminance_weights: np.ndarray) -> None:
+                        luminance_weights: np.ndarray, keep_glossy: tuple[float, ...] = ()) -> None:
     """
     Make, into ``targets`` (the dict :func:`usdlightcut.core.fit.refit_environment` is given),
-    the target a fit of about ``count`` lights will read: it depends on the
-    map alone, so it can be made before the regions are cut (beside them).
+    the target a fit of about ``count`` lights will read, and for
+    ``keep_glossy`` the dome's glossy on the samples it reads: they depend on
+    the map alone, so they can be made before the regions are cut (beside them).
     """
     DomeTargets.shared(targets, rgb, scale, luminance_weights).target(*fit_target_size(count))
+    if keep_glossy:
+        dome_glossy_sample(targets, rgb, scale, luminance_weights, keep_glossy, FIT_SAMPLE_NORMALS)
+        if count <= SOFT_SHADOW_MAX_N:
+            dome_glossy_sample(targets, rgb, scale, luminance_weights, keep_glossy, CHECK_SAMPLE_NORMALS)
+
+
+def dome_glossy_sample(memo: dict | None, rgb, scale, luminance_weights, alphas, normals: int):
+    """``(sample, dome luminance, dome RGB)`` of the fit's glossy sample of ``normals`` normals, kept in ``memo``."""
+    alphas = tuple(float(alpha) for alpha in alphas)
+    key = ("dome glossy", id(rgb), rgb.shape, np.asarray(scale, np.float64).tobytes(),
+           np.asarray(luminance_weights, np.float64).tobytes(), alphas, normals)
+    if memo is not None and key in memo:
+        return memo[key][1:]
+    sample = GlossySample.of(normals, alphas)
+    rgb_values = dome_glossy(rgb, scale, luminance_weights, sample, cells=GLOSSY_BLOCKS, colour=True)
+    made = (sample, rgb_values @ np.asarray(luminance_weights, np.float64), rgb_values)
+    if memo is not None:
+        memo[key] = (rgb, *made)  # the map held: while the entry lives, no other map has its id
+    return made

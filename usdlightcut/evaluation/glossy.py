@@ -4,9 +4,10 @@ The glossy effect: radiance a GGX surface reflects towards a viewer
 
 -   :func:`glossy_configurations`: the normals and views it is seen at.
 -   :func:`environment_glossy`, :func:`lights_glossy`: the radiance the
-    GGX BRDF (:mod:`usdlightcut.evaluation.ggx_Walter2007`; Fresnel 1, so
-    that the error is the lighting's, not the material's) reflects under
-    the dome and under the lights.
+    GGX BRDF (:mod:`usdlightcut.core.ggx_Walter2007`, Walter et al. 2007
+    with Heitz 2014's masking; Fresnel 1, so that the error is the
+    lighting's, not the material's) reflects under the dome and under the
+    lights.
 -   :class:`GlossyTruth`: the dome's at each roughness asked, against which
     rigs are measured.
 
@@ -40,10 +41,10 @@ import math
 import numpy as np
 
 from usdlightcut.core.geometry import tangent_frame, unit
+from usdlightcut.core.ggx_Walter2007 import ggx_from_cosines
 from usdlightcut.core.irradiance import block_size
 from usdlightcut.evaluation.directions import CONE_SAMPLES, dome_points, light_points, sphere_normals
 from usdlightcut.evaluation.effect import Dome, RigLighting
-from usdlightcut.evaluation.ggx_Walter2007 import smith_lambda
 from usdlightcut.evaluation.metric import irradiance_error
 
 __all__ = ["GLOSSY_ROUGHNESS", "VIEW_ANGLES", "GLOSSY_NORMALS", "GLOSSY_CELLS", "glossy_configurations",
@@ -117,25 +118,19 @@ def sampling_error(truth: np.ndarray, approximation: np.ndarray, weights: np.nda
 def _reflected(normals, views, directions, energies, alpha) -> np.ndarray:
     """
     ``Σ_j E_j f(l_j, v) max(0, n·l_j)`` for point sources, per configuration,
-    RGB: :func:`~usdlightcut.evaluation.ggx_Walter2007.ggx_reflectance` from
-    dot products alone (for unit vectors |v + l|² = 2 + 2 v·l and
-    n·h = (n·v + n·l)/|v + l|), so that every chunk is two matrix products
-    instead of (configurations × sources × 3) temporaries: 5.6× faster at
-    1536 configurations, the same to 2e-15 (a test checks it).
+    RGB: :func:`~usdlightcut.core.ggx_Walter2007.ggx_from_cosines`, the GGX
+    of :func:`~usdlightcut.core.ggx_Walter2007.ggx_reflectance` from dot
+    products alone, so that every chunk is two matrix products instead of
+    (configurations × sources × 3) temporaries: 5.6× faster at 1536
+    configurations, the same to 2e-15 (a test checks it).
     """
     result = np.zeros((len(normals), 3))
     cos_v = np.sum(normals * views, axis=1)[:, None]
-    lambda_v = smith_lambda(cos_v, alpha)
-    a2 = alpha * alpha
     for start in range(0, len(directions), _CHUNK):
         d = directions[start : start + _CHUNK]
-        cos_l = normals @ d.T
-        half_length = np.sqrt(np.maximum(2.0 + 2.0 * (views @ d.T), 0.0))
-        cos_h = (cos_v + cos_l) / np.where(half_length > 0, half_length, 1.0)
-        denominator = cos_h * cos_h * (a2 - 1.0) + 1.0
-        value = a2 / (math.pi * denominator * denominator)
-        value /= (1.0 + lambda_v + smith_lambda(cos_l, alpha)) * (4.0 * np.where(cos_v > 0, cos_v, 1.0))
-        value[~((cos_l > 0) & (cos_v > 0) & (half_length > 0))] = 0.0
+        # Held until the next chunk's replaces it: freed at once, its 25 MB came back as fresh pages
+        # (3× the page faults, ~10 % slower).
+        value = ggx_from_cosines(cos_v, normals @ d.T, views @ d.T, alpha)
         result += value @ energies[start : start + _CHUNK]
     return result
 
