@@ -133,11 +133,11 @@ def _environment(dome: DomeSource, options: ConvertOptions, warnings: list[str],
 
 
 def _cut_maker(dome: DomeSource, environment: Environment, options: ConvertOptions, table: SummedAreaTable,
-               cache: ArrayCache, keep_glossy: tuple[float, ...] = ()):
+               cache: ArrayCache, plan: Plan):
     """The one cut of this dome at any N (budget, fixed N, LOD variants), kept in the dome cache: of the map the
     regions are cut from (``environment.cut_map``), each light at its region's exact centroid, regions in texels;
-    its fitted lights no worse on glossy at ``keep_glossy`` (the plan's) than the plain cuts'."""
-    weights = environment.color_space[1]
+    its fitted lights no worse on glossy than the plain cuts' where the ``plan`` keeps glossy."""
+    weights, keep_glossy = environment.color_space[1], _kept_glossy(options, plan)
 
     def cut(n: int, **hints) -> CutResult:
         scale, rotation = dome.radiance_scale, dome.rotation
@@ -145,8 +145,7 @@ def _cut_maker(dome: DomeSource, environment: Environment, options: ConvertOptio
             environment.cut_map, n, scale=scale, rotation=rotation, method=options.method, angle=options.angle,
             table=table, luminance_weights=weights, keep_glossy=keep_glossy, **hints), weights, scale, rotation)
 
-    key = {**_cache_key(dome, environment, options), "keepGlossy": list(keep_glossy)}
-    cached = cached_cuts(cut, cache, key, scale=dome.radiance_scale,
+    cached = cached_cuts(cut, cache, _rig_key(dome, environment, options, plan), scale=dome.radiance_scale,
                          rotation=dome.rotation, luminance_weights=weights, size=(*environment.texture.shape, 3))
     return lambda n, **hints: in_texture_texels(cached(n, **hints), environment.cut_factor)
 
@@ -213,6 +212,11 @@ def _budget_record(options: ConvertOptions, budget: dict | None, plan: Plan, dom
     return record
 
 
+def _rig_key(dome: DomeSource, environment: Environment, options: ConvertOptions, plan: Plan) -> dict:
+    """:func:`_cache_key` and the kept glossy's α: the budget's choice's key (a kept rig meets it at another N)."""
+    return {**_cache_key(dome, environment, options), "keepGlossy": list(_kept_glossy(options, plan))}
+
+
 def _kept_glossy(options: ConvertOptions, plan: Plan) -> tuple[float, ...]:
     """The GGX α the fitted lights keep glossy at (none for a method without the fit)."""
     return plan.kept_glossy(options.keep_glossy) if method_named(options.method).refit else ()
@@ -271,7 +275,7 @@ def convert(stage_path: str, options: ConvertOptions | None = None, *, progress:
     if keep is not None:
         keep["environment"] = environment
     weights = environment.color_space[1]
-    cut_at = _cut_maker(dome, environment, options, table, cache, _kept_glossy(options, plan))
+    cut_at = _cut_maker(dome, environment, options, table, cache, plan)
     result, budget, residual, plan, options = _rig(stage_path, options, read, environment, table, cut_at,
                                                    dome_mode_rule, outputs, timings, progress, cache, keep)
     if budget is not None and not budget["met"]:
@@ -389,7 +393,7 @@ def _cut(options: ConvertOptions, environment: Environment, dome: DomeSource, pl
         environment.texture, cut_at, plan, table=table, sampler=method_named(options.method).sampler,
         scale=dome.radiance_scale, rotation=dome.rotation, luminance_weights=environment.color_space[1],
         up=world_up(dome.up_axis), tolerance=options.tolerance, max_n=_largest_n(options), progress=progress,
-        cache=cache if cache.enabled else None, key=_cache_key(dome, environment, options), keep=keep,
+        cache=cache if cache.enabled else None, key=_rig_key(dome, environment, options, plan), keep=keep,
     )
     timings.update(budget_timings)
     return result, budget

@@ -140,20 +140,17 @@ class GlossyRows:
     def kernel(self, directions: np.ndarray, slope: bool = False):
         """
         ``(N, A·P)`` per unit emitted energy (and its two tangent derivatives
-        with ``slope``). The last directions' are kept: a step reads the
-        rows at its start for its cost and then with their slopes.
+        with ``slope``). Made with the slopes and kept for the last
+        directions: a trial step that is taken is where the next step reads
+        its cost and slopes (the rows are the same bits either way).
         """
         key = directions.tobytes()
-        kept = self._last.get(key)
-        if kept is not None and (len(kept) == 3 or not slope):
-            return kept if slope else kept[0]
-        factor = self.facing[:, None] * self.scales[None, :]
-        if slope:
+        if key not in self._last:
+            factor = self.facing[:, None] * self.scales[None, :]
             made = tuple(part * factor for part in cone_rows(directions, self.half_angles, self.sample, slope=True))
-        else:
-            made = (cone_rows(directions, self.half_angles, self.sample) * factor,)
-        self._last.clear()
-        self._last[key] = made
+            self._last.clear()
+            self._last[key] = made
+        made = self._last[key]
         return made if slope else made[0]
 
 

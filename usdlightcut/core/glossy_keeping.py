@@ -30,7 +30,8 @@ noise level: the weakest term that meets it.
     first of :data:`KAPPAS` (by bisection, the choice flipping once) whose
     lights meet the bar on a *separate* check sample (the rows' own would be
     fitted, not measured); on both cuts' regions, the one that meets it with
-    the smaller diffuse residual at the fit normals.
+    the smaller diffuse residual at the fit normals; none meets it on either:
+    the plain cut that does (the better at every α), if one does.
 
 Measured (``benchmarks/glossy_fit.py``; the prototype's 25 map × N cases and
 12 held-out ones in ``benchmarks/results/glossy_fit_experiments.md``): see
@@ -190,6 +191,12 @@ def _rows_rule(cut, peers, target, rgb, scale, weights, alphas, memo, soft):
             best = candidate
     failed, _, sampler, kappa, lights, regions = best
     cut_name = "variance cut's" if sampler == "variance2009" else "median cut's"
+    if failed:
+        # No κ met: a plain cut best at every α meets the bar by its definition (at N ≤ 16 it ships soft too).
+        for name, plain in (("variance cut's", "variance2009"), ("median cut's", "debevec2005")):
+            plain_regions, plain_lights = cut(plain, soft)
+            if _meets(glossy_errors(plain_lights, check, check_dome, weights), bar):
+                return plain_lights, plain_regions, f"no κ meets the glossy bar: the {name} lights"
     how = f"glossy rows κ = {kappa:g} on the {cut_name} regions"
     return lights, regions, how + (" (no κ meets the glossy bar: the closest)" if failed else " meet the glossy bar")
 
