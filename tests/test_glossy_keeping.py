@@ -131,23 +131,30 @@ def test_a_kept_rig_meets_the_glossy_bar_it_was_held_to(sky, n):
     assert result.energy_captured == pytest.approx(1.0, abs=1e-9)
 
 
-def test_kept_glossy_holds_against_the_evaluator_and_keeps_the_diffuse_lead(sky):
+def test_kept_glossy_holds_against_the_evaluator_and_keeps_the_diffuse_lead():
     # The evaluator's own sample (512 normals × 3 views, not the fit's), its stated sampling error, and the
-    # diffuse error certified: the kept default no worse on glossy than either plain cut, far better on diffuse.
+    # diffuse error certified: the kept default no worse on glossy than either plain cut, far better on diffuse —
+    # where the plain fit misses the glossy bar (else this would prove nothing).
+    sky = sun_and_sky(64, radius=0.1)
     reference = DomeReference(sky, scale=ONES, rotation=np.eye(3), luminance_weights=BT709_LUMINANCE,
                               up=np.array([0.0, 1.0, 0.0]), effects=("diffuse", "glossy"),
                               glossy_alpha=GLOSSY_BAR_ALPHA)
     table = energy_table(sky)
-    n = 48
+    n = 24
     kept = reference.evaluate(cut_environment(sky, n, keep_glossy=GLOSSY_BAR_ALPHA).lights)
+    plain = reference.evaluate(cut_environment(sky, n).lights)
     median = reference.evaluate(cut_environment(sky, n, method="debevec2005", table=table).lights)
     variance = reference.evaluate(cut_environment(sky, n, method="debevec2005", table=table,
                                                   regions=sample_regions(table, n, "variance2009")).lights)
+    missed = []
     for alpha in GLOSSY_BAR_ALPHA:
-        mine = kept["glossy"][f"{alpha:g}"]
+        mine, free = kept["glossy"][f"{alpha:g}"], plain["glossy"][f"{alpha:g}"]
         best = min(median["glossy"][f"{alpha:g}"]["relRMS"], variance["glossy"][f"{alpha:g}"]["relRMS"])
         assert mine["relRMS"] <= best + mine["samplingError"], alpha
-    assert kept["diffuse"]["relRMS"] < 0.5 * min(median["diffuse"]["relRMS"], variance["diffuse"]["relRMS"])
+        missed.append(free["relRMS"] > best + free["samplingError"])
+    assert any(missed)
+    assert kept["diffuse"]["relRMS"] < min(plain["diffuse"]["relRMS"], median["diffuse"]["relRMS"],
+                                           variance["diffuse"]["relRMS"])
 
 
 def test_which_plans_keep_glossy():

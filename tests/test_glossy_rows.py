@@ -135,6 +135,21 @@ def test_the_dome_rows_are_the_evaluators(alphas, rtol):
     np.testing.assert_allclose(got, expected, rtol=rtol, atol=rtol * expected.max())
 
 
+@pytest.mark.parametrize("alphas, rtol", [((0.2, 0.5), 1e-5), ((0.1, 0.5), 1e-12)])
+def test_the_dome_rows_in_colour_are_the_evaluators(alphas, rtol):
+    # The weights' convex fit needs each channel's: the blocks at their luminance centroid carry their RGB energy.
+    rgb, scale = small_map(3), np.array([1.5, 1.0, 0.5])
+    sample = GlossySample.of(32, alphas)
+    got = dome_glossy(rgb, scale, Y, sample, cells=512, colour=True)
+    expected = np.concatenate([
+        evaluator.environment_glossy(rgb, sample.normals, sample.views, alpha, scale=scale, rotation=np.eye(3),
+                                     luminance_weights=Y, cells=512) for alpha in alphas])
+    assert got.shape == expected.shape == (len(alphas) * len(sample), 3)
+    np.testing.assert_allclose(got, expected, rtol=rtol, atol=rtol * expected.max())
+    np.testing.assert_allclose(got @ Y, dome_glossy(rgb, scale, Y, sample, cells=512), rtol=rtol,
+                               atol=rtol * expected.max())
+
+
 def test_the_sample_is_the_fits_own():
     sample = GlossySample.of(64)
     assert sample.alphas == GLOSSY_BAR_ALPHA and len(sample) == 192

@@ -125,7 +125,10 @@ def evaluation_summary(report: dict) -> str:
 
     def errors(label: str, error: dict) -> str:
         rgb = "/".join(f"{100.0 * e:.3f}" for e in error["relRMSrgb"])
-        return f"{label:<16} relRMS {percent(error['relRMS']):>8}  max {percent(error['maxRel']):>8}  RGB {rgb} %"
+        # A relRMS measured on a sample of surfaces says how far the sample may put it (one standard error).
+        spread = f" ± {percent(error['samplingError'])}" if "samplingError" in error else ""
+        return (f"{label:<16} relRMS {percent(error['relRMS']):>8}{spread}  max {percent(error['maxRel']):>8}  "
+                f"RGB {rgb} %")
 
     if "diffuse" in report:
         lines.append(errors("diffuse", report["diffuse"]))

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from usdlightcut.core.glossy_rows import GlossySample, dome_glossy
+from usdlightcut.core.glossy_rows import GLOSSY_DOME_CELLS, GLOSSY_SAMPLE_NORMALS, GlossySample, dome_glossy
 from usdlightcut.core.irradiance import FIT_NORMALS, TARGET_CELLS, DomeTargets
 from usdlightcut.core.lights import SOFT_SHADOW_MAX_N
 
@@ -25,12 +25,12 @@ __all__ = ["fit_target_size", "prepare_fit_targets", "dome_glossy_sample", "FIT_
            "CHECK_SAMPLE_NORMALS", "GLOSSY_BLOCKS"]
 
 #: Normals of the glossy-keeping fit's sample (× 3 views); of its separate check sample at N ≤ 16.
-FIT_SAMPLE_NORMALS = 256
+FIT_SAMPLE_NORMALS = GLOSSY_SAMPLE_NORMALS
 CHECK_SAMPLE_NORMALS = 300
 
 #: Blocks of the dome's glossy on the samples: the evaluator's resolution (at 8 192 the target's own error,
 #: ~0.05 %, was as large as the errors compared at N = 64–128).
-GLOSSY_BLOCKS = 1 << 15
+GLOSSY_BLOCKS = GLOSSY_DOME_CELLS
 
 
 def fit_target_size(count: int) -> tuple[int, int]:

@@ -46,6 +46,7 @@ from usdlightcut.core.irradiance import block_size
 from usdlightcut.evaluation.directions import CONE_SAMPLES, dome_points, light_points, sphere_normals
 from usdlightcut.evaluation.effect import Dome, RigLighting
 from usdlightcut.evaluation.metric import irradiance_error
+from usdlightcut.evaluation.metric import sampling_error as relrms_sampling_error
 
 __all__ = ["GLOSSY_ROUGHNESS", "VIEW_ANGLES", "GLOSSY_NORMALS", "GLOSSY_CELLS", "glossy_configurations",
            "environment_glossy", "lights_glossy", "sampling_error", "GlossyTruth"]
@@ -86,33 +87,8 @@ def glossy_configurations(count: int = GLOSSY_NORMALS) -> tuple[np.ndarray, np.n
 
 def sampling_error(truth: np.ndarray, approximation: np.ndarray, weights: np.ndarray,
                    count: int = GLOSSY_NORMALS) -> float:
-    """
-    Standard error of the relRMS (luminance) of ``approximation`` against
-    ``truth`` over the :func:`glossy_configurations` of ``count`` normals,
-    by the delta method with each normal (all its views) one independent
-    draw; NaN where the truth has no light.
-
-    Examples
-    --------
-    Half the normals see their radiance 10 % high, half exact: relRMS
-    R = √(0.01/2) and SE = SD(a − R²b)/(√K·2R) with a − R²b = ±0.005.
-
-    >>> truth = np.ones((4, 3))
-    >>> rig = truth * np.array([1.1, 1.0, 1.1, 1.0])[:, None]
-    >>> r = np.sqrt(0.005)
-    >>> bool(np.isclose(sampling_error(truth, rig, np.full(3, 1 / 3), 4), np.std([0.005, -0.005] * 2, ddof=1) / (2 * 2 * r)))
-    True
-    """
-    reference, approximated = truth @ weights, approximation @ weights
-    error = ((approximated - reference) ** 2).reshape(-1, count).sum(axis=0)
-    squared = (reference**2).reshape(-1, count).sum(axis=0)
-    if not squared.mean() > 0:
-        return float("nan")
-    ratio = error.mean() / squared.mean()
-    if ratio == 0.0:
-        return 0.0
-    spread = np.std(error - ratio * squared, ddof=1) / math.sqrt(count) / squared.mean()
-    return float(spread / (2.0 * math.sqrt(ratio)))
+    """:func:`usdlightcut.evaluation.metric.sampling_error` with each of the ``count`` normals (all its views) one draw."""
+    return relrms_sampling_error(truth, approximation, weights, count)
 
 
 def _reflected(normals, views, directions, energies, alpha) -> np.ndarray:

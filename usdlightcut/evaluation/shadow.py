@@ -29,7 +29,7 @@ from usdlightcut.evaluation.diffuse import environment_irradiance, lights_irradi
 from usdlightcut.evaluation.refinement import CertifiedTruth
 from usdlightcut.evaluation.directions import CONE_SAMPLES, dome_points, light_points
 from usdlightcut.evaluation.effect import Dome, RigLighting
-from usdlightcut.evaluation.metric import irradiance_error
+from usdlightcut.evaluation.metric import irradiance_error, sampling_error
 
 __all__ = ["SHADOW_DISTANCES", "SHADOW_AZIMUTHS", "SHADOW_CELLS", "ground_points", "environment_shadow",
            "lights_shadow", "ShadowTruth"]
@@ -230,7 +230,13 @@ class ShadowTruth(CertifiedTruth):
         return self._open_sky
 
     def measure(self, rig: RigLighting, report: dict) -> dict:
-        """``shadow``: the lights plus the dome's diffuse share (occluded, or not: ``rig.dome_shadows``)."""
+        """
+        ``shadow``: the lights plus the dome's diffuse share (occluded, or
+        not: ``rig.dome_shadows``), with the relRMS's ``samplingError``, each
+        ground point one draw: the 96 points are a sample of the ground, and
+        a sun's shadow edge falls between them (sun_sky: the relRMS of other
+        96-point sets 0.30–1.54× the ground's; ``benchmarks/shadow_sampling.py``).
+        """
         if rig.dome_shadows or not rig.dome_diffuse and not rig.dome_lights:
             lit = lights_shadow(rig.lights, self.points, self.up, self.centre)
             approximation = lit + rig.dome_diffuse * self.irradiance
@@ -239,4 +245,6 @@ class ShadowTruth(CertifiedTruth):
             lit = lights_shadow(rig.lights[:own], self.points, self.up, self.centre)
             unoccluded = lights_irradiance(rig.lights[own:], self.up[None])[0] + rig.dome_diffuse * self.open_sky()
             approximation = lit + unoccluded[None, :]
-        return {"shadow": irradiance_error(self.irradiance, approximation, self.weights)}
+        return {"shadow": {**irradiance_error(self.irradiance, approximation, self.weights),
+                           "samplingError": sampling_error(self.irradiance, approximation, self.weights,
+                                                           len(self.points))}}
