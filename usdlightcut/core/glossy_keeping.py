@@ -105,12 +105,12 @@ def glossy_kept_lights(rgb, n: int, *, table, scale, luminance_weights, alphas, 
     The fitted lights of ``n`` regions whose glossy (GGX ``alphas``) is no
     worse than the plain cuts' (see the module's rules), their regions, and
     how they were found, in words. ``memo``: the fit's targets and the
-    dome's glossy, kept across N; ``median``: the median cut's regions and
-    their lights by the shipped rule (soft for N ≤ 16), if already made.
+    dome's glossy, kept across N; ``median``: the median cut's regions, their
+    lights and whether those are of the soft rule, if already made.
     """
     luminance_weights = np.asarray(luminance_weights, np.float64)
     shipped = n <= SOFT_SHADOW_MAX_N  # the peers' rule as they ship
-    made = {} if median is None else {("debevec2005", shipped): median}
+    made = {} if median is None else {("debevec2005", bool(median[2])): tuple(median[:2])}
 
     def cut(sampler: str, rule_soft: bool):
         if (sampler, rule_soft) not in made:
