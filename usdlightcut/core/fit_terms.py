@@ -64,6 +64,7 @@ class Prior:
                      self.direction_strength, self.weight_strength)
 
     def taken(self, order: np.ndarray) -> "Prior":
+        """The prior of the lights reordered by ``order`` (the block fit's partitions)."""
         return Prior(self.directions[order], self.weights[order], self.direction_strength, self.weight_strength)
 
     def cost(self, directions: np.ndarray, weights: np.ndarray) -> float:
@@ -133,10 +134,6 @@ class GlossyRows:
             scales[part] = kappa * energy / level * math.sqrt(len(diffuse_wanted) / pairs) if level > 0 else 0.0
         return cls(sample, dome * scales, dome_rgb * scales[:, None], scales, half_angles, facing)
 
-    def part(self, lights) -> "GlossyRows":
-        return GlossyRows(self.sample, self.dome, self.dome_rgb, self.scales, self.half_angles[lights],
-                          self.facing[lights])
-
     def kernel(self, directions: np.ndarray, slope: bool = False):
         """
         ``(N, A·P)`` per unit emitted energy (and its two tangent derivatives
@@ -204,11 +201,3 @@ class FitTerms:
             kernels.append(rows)
             wanted.append(values)
         return np.vstack(kernels), np.vstack(wanted)
-
-    def part(self, lights, share: float) -> "FitTerms":
-        return FitTerms(self.prior.part(lights, share) if self.prior is not None else None,
-                        self.glossy.part(lights) if self.glossy is not None else None)
-
-    def taken(self, order) -> "FitTerms":
-        return FitTerms(self.prior.taken(order) if self.prior is not None else None,
-                        self.glossy.part(order) if self.glossy is not None else None)
