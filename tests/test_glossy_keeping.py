@@ -10,12 +10,12 @@ from usdlightcut.core.colour import BT709_LUMINANCE
 from usdlightcut.core.cut import cut_environment, energy_table
 from usdlightcut.core.fit import refit_lights
 from usdlightcut.core.fit_targets import (
-    CHECK_SAMPLE_NORMALS, FIT_SAMPLE_NORMALS, dome_glossy_sample, fit_target_size,
+    CHECK_SAMPLE_NORMALS, dome_glossy_sample, fit_target_size,
 )
 from usdlightcut.core.fit_terms import FitTerms, GlossyGoal
 from usdlightcut.core.geometry import tangent_frame
 from usdlightcut.core.glossy_keeping import PRIOR_MARGIN, glossy_errors
-from usdlightcut.core.glossy_rows import GLOSSY_BAR_ALPHA
+from usdlightcut.core.glossy_rows import GLOSSY_BAR_ALPHA, GLOSSY_SAMPLE_NORMALS
 from usdlightcut.core.irradiance import DomeTargets
 from usdlightcut.core.lights import facing_fraction, lights_from_regions
 from usdlightcut.core.projection.latlong import texel_directions
@@ -119,7 +119,7 @@ def test_the_terms_gauss_newton_gradient_is_half_the_cost_slope(sky, which):
 def test_a_kept_rig_meets_the_glossy_bar_it_was_held_to(sky, n):
     memo = {}
     result = cut_environment(sky, n, fit_targets=memo, keep_glossy=GLOSSY_BAR_ALPHA)
-    normals = CHECK_SAMPLE_NORMALS if n <= 16 else FIT_SAMPLE_NORMALS
+    normals = CHECK_SAMPLE_NORMALS if n <= 16 else GLOSSY_SAMPLE_NORMALS
     sample, dome, _ = dome_glossy_sample(memo, sky, ONES, BT709_LUMINANCE, GLOSSY_BAR_ALPHA, normals)
     table = energy_table(sky)
     peers = [cut_environment(sky, n, method="debevec2005", table=table).lights,

@@ -99,18 +99,18 @@ def in_texture_texels(result: CutResult, factor: int) -> CutResult:
 
 
 def _fitted_lights(rgb, n, table, lights, regions, scale, luminance_weights, memo, *, angle, keep_glossy, soft,
-                   cut_soft):
+                   kept_soft):
     """
     The fitted lights and their regions: the irradiance fit of the cut's
-    ``lights`` (of the soft rule if ``cut_soft``), or with ``keep_glossy``
-    the glossy-keeping one (its own regions, the rule ``soft``); a light the
-    fit gave no energy would cost render time and add nothing, so it is left
-    out.
+    ``lights`` (of the soft rule if ``soft``), or with ``keep_glossy`` the
+    glossy-keeping one (its own regions, the soft rule if ``kept_soft``); a
+    light the fit gave no energy would cost render time and add nothing, so
+    it is left out.
     """
     if keep_glossy:
         lights, regions, _ = glossy_kept_lights(rgb, n, table=table, scale=scale, luminance_weights=luminance_weights,
                                                 alphas=keep_glossy, memo=memo, angle=angle,
-                                                median=(regions, lights, cut_soft), soft=soft)
+                                                median=(regions, lights, soft), soft=kept_soft)
     else:
         lights = refit_environment(rgb, lights, scale=scale, luminance_weights=luminance_weights, targets=memo,
                                    soft=soft)
@@ -266,8 +266,8 @@ def cut_environment(
         start = perf_counter()
         if prepared is not None:
             prepared.result()
-        rules = dict(angle=angle, keep_glossy=keep_glossy, soft=kept_soft if keep_glossy else soft, cut_soft=soft)
-        lights, regions = _fitted_lights(rgb, n, sat, lights, regions, scale, luminance_weights, fit_targets, **rules)
+        lights, regions = _fitted_lights(rgb, n, sat, lights, regions, scale, luminance_weights, fit_targets,
+                                         angle=angle, keep_glossy=keep_glossy, soft=soft, kept_soft=kept_soft)
         timings["irradiance fit"] = perf_counter() - start
     if rotation is not None:
         lights = [rotated(light, rotation) for light in lights]

@@ -198,7 +198,6 @@ def _step(normals, wanted, total, directions, logits, cones, cap, damping: _Damp
     return None
 
 
-
 def _fit(normals, wanted, total, directions, start, cones, horizon,
          terms: FitTerms | None = None) -> tuple[np.ndarray, np.ndarray]:
     """The fitted directions and luminances: together, or by blocks of nearby lights (no glossy rows then)."""

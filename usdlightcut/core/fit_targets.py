@@ -17,20 +17,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from usdlightcut.core.glossy_rows import GLOSSY_DOME_CELLS, GLOSSY_SAMPLE_NORMALS, GlossySample, dome_glossy
+from usdlightcut.core.glossy_rows import GLOSSY_SAMPLE_NORMALS, GlossySample, dome_glossy
 from usdlightcut.core.irradiance import FIT_NORMALS, TARGET_CELLS, DomeTargets
 from usdlightcut.core.lights import SOFT_SHADOW_MAX_N
 
-__all__ = ["fit_target_size", "prepare_fit_targets", "dome_glossy_sample", "FIT_SAMPLE_NORMALS",
-           "CHECK_SAMPLE_NORMALS", "GLOSSY_BLOCKS"]
+__all__ = ["fit_target_size", "prepare_fit_targets", "dome_glossy_sample", "CHECK_SAMPLE_NORMALS"]
 
-#: Normals of the glossy-keeping fit's sample (× 3 views); of its separate check sample at N ≤ 16.
-FIT_SAMPLE_NORMALS = GLOSSY_SAMPLE_NORMALS
+#: Normals of the glossy-keeping fit's separate check sample at N ≤ 16 (its own sample:
+#: :data:`~usdlightcut.core.glossy_rows.GLOSSY_SAMPLE_NORMALS`).
 CHECK_SAMPLE_NORMALS = 300
-
-#: Blocks of the dome's glossy on the samples: the evaluator's resolution (at 8 192 the target's own error,
-#: ~0.05 %, was as large as the errors compared at N = 64–128).
-GLOSSY_BLOCKS = GLOSSY_DOME_CELLS
 
 
 def fit_target_size(count: int) -> tuple[int, int]:
@@ -56,12 +51,12 @@ def prepare_fit_targets(rgb: np.ndarray, count: int, targets: dict, *, scale: np
     """
     DomeTargets.shared(targets, rgb, scale, luminance_weights).target(*fit_target_size(count))
     if keep_glossy:
-        dome_glossy_sample(targets, rgb, scale, luminance_weights, keep_glossy, FIT_SAMPLE_NORMALS)
+        dome_glossy_sample(targets, rgb, scale, luminance_weights, keep_glossy)
         if count <= SOFT_SHADOW_MAX_N:
             dome_glossy_sample(targets, rgb, scale, luminance_weights, keep_glossy, CHECK_SAMPLE_NORMALS)
 
 
-def dome_glossy_sample(memo: dict | None, rgb, scale, luminance_weights, alphas, normals: int):
+def dome_glossy_sample(memo: dict | None, rgb, scale, luminance_weights, alphas, normals: int = GLOSSY_SAMPLE_NORMALS):
     """``(sample, dome luminance, dome RGB)`` of the fit's glossy sample of ``normals`` normals, kept in ``memo``."""
     alphas = tuple(float(alpha) for alpha in alphas)
     key = ("dome glossy", id(rgb), rgb.shape, np.asarray(scale, np.float64).tobytes(),
@@ -69,7 +64,7 @@ def dome_glossy_sample(memo: dict | None, rgb, scale, luminance_weights, alphas,
     if memo is not None and key in memo:
         return memo[key][1:]
     sample = GlossySample.of(normals, alphas)
-    rgb_values = dome_glossy(rgb, scale, luminance_weights, sample, cells=GLOSSY_BLOCKS, colour=True)
+    rgb_values = dome_glossy(rgb, scale, luminance_weights, sample, colour=True)
     made = (sample, rgb_values @ np.asarray(luminance_weights, np.float64), rgb_values)
     if memo is not None:
         memo[key] = (rgb, *made)  # the map held: while the entry lives, no other map has its id

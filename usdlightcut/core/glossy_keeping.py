@@ -47,9 +47,7 @@ import math
 import numpy as np
 
 from usdlightcut.core.fit import refit_lights
-from usdlightcut.core.fit_targets import (
-    CHECK_SAMPLE_NORMALS, FIT_SAMPLE_NORMALS, GLOSSY_BLOCKS, dome_glossy_sample, fit_target_size,
-)
+from usdlightcut.core.fit_targets import CHECK_SAMPLE_NORMALS, dome_glossy_sample, fit_target_size
 from usdlightcut.core.fit_terms import GlossyGoal
 from usdlightcut.core.glossy_rows import GlossySample, lights_glossy
 from usdlightcut.core.irradiance import DomeTargets, cap_irradiance
@@ -57,8 +55,7 @@ from usdlightcut.core.lights import SOFT_SHADOW_MAX_N, lights_from_regions
 from usdlightcut.core.rig import DistantLight, Region
 from usdlightcut.core.sampling import sample_regions
 
-__all__ = ["glossy_kept_lights", "glossy_errors", "KAPPAS", "PRIOR_MARGIN", "FIT_SAMPLE_NORMALS",
-           "CHECK_SAMPLE_NORMALS", "GLOSSY_BLOCKS"]
+__all__ = ["glossy_kept_lights", "glossy_errors", "KAPPAS", "PRIOR_MARGIN"]
 
 #: The glossy rows' strengths tried at N ≤ 16, in order (decades and their halves).
 KAPPAS = (0.0, 0.001, 0.003, 0.01, 0.03, 0.1, 0.3)
@@ -136,7 +133,7 @@ def _meets(errors: np.ndarray, bar: np.ndarray) -> bool:
 
 def _prior_rule(start, peers, target, rgb, scale, weights, alphas, memo, soft):
     """N > 16: the prior's weakest strength whose lights meet (1 − margin) × the bar on the fit's sample."""
-    sample, dome, _ = dome_glossy_sample(memo, rgb, scale, weights, alphas, FIT_SAMPLE_NORMALS)
+    sample, dome, _ = dome_glossy_sample(memo, rgb, scale, weights, alphas)
     bar = np.min([glossy_errors(peer, sample, dome, weights) for peer in peers], axis=0) * (1.0 - PRIOR_MARGIN)
     tried = {}
 
@@ -164,7 +161,7 @@ def _prior_rule(start, peers, target, rgb, scale, weights, alphas, memo, soft):
 
 def _rows_rule(cut, peers, target, rgb, scale, weights, alphas, memo, soft):
     """N ≤ 16: glossy rows of the weakest κ meeting the bar on the check sample, on both cuts' regions."""
-    sample, dome, dome_rgb = dome_glossy_sample(memo, rgb, scale, weights, alphas, FIT_SAMPLE_NORMALS)
+    sample, dome, dome_rgb = dome_glossy_sample(memo, rgb, scale, weights, alphas)
     check, check_dome, _ = dome_glossy_sample(memo, rgb, scale, weights, alphas, CHECK_SAMPLE_NORMALS)
     bar = np.min([glossy_errors(peer, check, check_dome, weights) for peer in peers], axis=0)
     best = None

@@ -47,7 +47,7 @@ from usdlightcut.core.irradiance import block_size, fit_normals
 from usdlightcut.core.projection.latlong import block_sums, row_solid_angles
 
 __all__ = ["GLOSSY_BAR_ALPHA", "GLOSSY_VIEW_ANGLES", "GLOSSY_SAMPLE_NORMALS", "GLOSSY_DOME_CELLS", "GlossySample",
-           "cone_rows", "lights_glossy", "dome_glossy"]
+           "viewed_pairs", "cone_rows", "lights_glossy", "dome_glossy"]
 
 #: GGX roughnesses of the glossy bar the fit keeps (issue 19's acceptance: α = 0.2 and 0.5).
 GLOSSY_BAR_ALPHA = (0.2, 0.5)
@@ -58,7 +58,8 @@ GLOSSY_VIEW_ANGLES = (0.0, 45.0, 75.0)
 #: Normals of the fit's glossy sample (× 3 views: 768 pairs per roughness).
 GLOSSY_SAMPLE_NORMALS = 256
 
-#: Blocks of the map for the dome's glossy (the evaluator's truth's resolution).
+#: Blocks of the map for the dome's glossy: the evaluator's truth's resolution (at 8 192 the target's own
+#: error, ~0.05 %, was as large as the glossy-keeping fit's errors compared at N = 64–128).
 GLOSSY_DOME_CELLS = 1 << 15
 
 #: The smallest roughness at which :func:`dome_glossy` sums in float32 (within 6e-6 of float64 there).
@@ -67,6 +68,19 @@ _SINGLE_ALPHA = 0.2
 #: Entries (point sources × pairs) of one chunk's temporaries: 512 KB each in float64, within a core's L2 cache
 #: (N = 64 with slope: 83–95 ms at 2^16 to 2^18 entries, 100 ms at 2^20).
 _CHUNK_ENTRIES = 1 << 16
+
+
+def viewed_pairs(normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """
+    ``(normals, views)``, each ``(len(normals)·3, 3)``: every normal seen from
+    :data:`GLOSSY_VIEW_ANGLES`, the views tilted towards the first axis of
+    its :func:`~usdlightcut.core.geometry.tangent_frame` (so the azimuth
+    varies with the normal), view-major (every normal at 0°, then at 45°,
+    then at 75°). The fit's sample and the evaluator's are both made so.
+    """
+    tangent = tangent_frame(unit(normals))[..., 0]
+    views = [math.cos(angle) * normals + math.sin(angle) * tangent for angle in np.radians(GLOSSY_VIEW_ANGLES)]
+    return np.tile(normals, (len(GLOSSY_VIEW_ANGLES), 1)), np.concatenate(views)
 
 
 @dataclass(frozen=True, eq=False)
@@ -97,11 +111,7 @@ class GlossySample:
         axis of its :func:`~usdlightcut.core.geometry.tangent_frame`; the
         pairs view-major (every normal at 0°, then at 45°, then at 75°).
         """
-        normals = fit_normals(count)
-        tangent = tangent_frame(unit(normals))[..., 0]
-        views = [math.cos(angle) * normals + math.sin(angle) * tangent for angle in np.radians(GLOSSY_VIEW_ANGLES)]
-        return cls(np.tile(normals, (len(GLOSSY_VIEW_ANGLES), 1)), np.concatenate(views),
-                   tuple(float(alpha) for alpha in alphas))
+        return cls(*viewed_pairs(fit_normals(count)), tuple(float(alpha) for alpha in alphas))
 
     def __len__(self) -> int:
         return len(self.normals)

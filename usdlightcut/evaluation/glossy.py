@@ -36,17 +36,14 @@ This module knows nothing of USD.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-from usdlightcut.core.geometry import tangent_frame, unit
 from usdlightcut.core.ggx_Walter2007 import ggx_from_cosines
+from usdlightcut.core.glossy_rows import GLOSSY_VIEW_ANGLES, viewed_pairs
 from usdlightcut.core.irradiance import block_size
 from usdlightcut.evaluation.directions import CONE_SAMPLES, dome_points, light_points, sphere_normals
 from usdlightcut.evaluation.effect import Dome, RigLighting
-from usdlightcut.evaluation.metric import irradiance_error
-from usdlightcut.evaluation.metric import sampling_error as relrms_sampling_error
+from usdlightcut.evaluation.metric import irradiance_error, sampling_error as relrms_sampling_error
 
 __all__ = ["GLOSSY_ROUGHNESS", "VIEW_ANGLES", "GLOSSY_NORMALS", "GLOSSY_CELLS", "glossy_configurations",
            "environment_glossy", "lights_glossy", "sampling_error", "GlossyTruth"]
@@ -54,8 +51,8 @@ __all__ = ["GLOSSY_ROUGHNESS", "VIEW_ANGLES", "GLOSSY_NORMALS", "GLOSSY_CELLS", 
 #: GGX roughnesses α of the glossy effect.
 GLOSSY_ROUGHNESS = (0.2, 0.5, 0.8)
 
-#: Angles (degrees) between the normal and each view of the glossy effect.
-VIEW_ANGLES = (0.0, 45.0, 75.0)
+#: Angles (degrees) between the normal and each view of the glossy effect (the fit's sample's too).
+VIEW_ANGLES = GLOSSY_VIEW_ANGLES
 
 #: Normals the glossy effect is seen on (each at every view angle): × 3
 #: views, 1536 pairs per roughness.
@@ -79,10 +76,7 @@ def glossy_configurations(count: int = GLOSSY_NORMALS) -> tuple[np.ndarray, np.n
     >>> normals.shape, np.degrees(np.arccos(np.sum(normals * views, axis=1).clip(-1, 1))).round(6)[::4].tolist()
     ((12, 3), [0.0, 45.0, 75.0])
     """
-    normals = sphere_normals(count)
-    tangent = tangent_frame(unit(normals))[..., 0]
-    views = [math.cos(angle) * normals + math.sin(angle) * tangent for angle in np.radians(VIEW_ANGLES)]
-    return np.tile(normals, (len(VIEW_ANGLES), 1)), np.concatenate(views)
+    return viewed_pairs(sphere_normals(count))
 
 
 def sampling_error(truth: np.ndarray, approximation: np.ndarray, weights: np.ndarray,
